@@ -1,0 +1,171 @@
+// One lockstep run without ROS (batch_run.h): multirotor_sim's loop with the participants inline.
+#include "batch_run.h"
+
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "aerial_phri/sim/ode_world.h"
+#include "aerial_phri/sim/rotor_command_queue.h"
+#include "lockstep_participants.h"
+#include "message_emulation.h"
+
+namespace aerial_phri {
+namespace batch {
+
+namespace {
+
+// OdeWorld calls dInitODE2 / dCloseODE per world; with worlds made and destroyed on several
+// threads, one initialisation held for the whole process keeps ODE's global and per-thread data
+// alive, and the mutex serialises the (rare) construction and destruction.
+std::mutex& odeMutex() {
+  static std::mutex m;
+  static const bool held = [] {
+    dInitODE2(0);
+    return true;
+  }();
+  (void)held;
+  return m;
+}
+
+// multirotor_sim_messages.cpp buildState(): the sensor reading of vehicle state s, noise drawn.
+sim::SensorReading read(const sim::SimVehicleState& s, sim::SensorNoise* noise) {
+  sim::SensorReading r;
+  r.p_W = s.x.p_W;
+  r.q_W_B = s.x.q_W_B;
+  r.v_B = s.x.R_W_B().transpose() * s.x.v_W;
+  r.omega_B = s.x.omega_B;
+  r.specific_force_B = s.specific_force_B;
+  noise->apply(&r);
+  return r;
+}
+
+}  // namespace
+
+int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSample&)>& on_state) {
+  const ScenarioOptions& o = sc.options;
+  // --- the simulator: multirotor_sim's world, noise, command queue --------------------------------
+  sim::SimVehicleConfig c;
+  c.name = "hex";
+  c.params = sc.vehicle;
+  c.shape = sc.shape;
+  c.initial_position_W = sc.initial_position_W;
+  c.initial_rotor_speeds = sc.initial_rotor_speeds;
+  c.noise.enabled = o.noise;
+  c.noise.seed = o.noise_seed;
+  std::unique_ptr<sim::OdeWorld> world;
+  {
+    std::lock_guard<std::mutex> lock(odeMutex());
+    sim::WorldParams wp = sc.world;
+    wp.physics_dt_ns = sc.period_ns / sc.steps_per_period;
+    world.reset(new sim::OdeWorld(wp));
+    world->addVehicle(c);
+  }
+  struct WorldDeleter {  // destroyed under the mutex too
+    std::unique_ptr<sim::OdeWorld>* w;
+    ~WorldDeleter() {
+      std::lock_guard<std::mutex> lock(odeMutex());
+      w->reset();
+    }
+  } deleter{&world};
+  for (const sim::Push& p : sc.pushes) world->pushes(0).add(p);
+  sim::SensorNoise noise(c.noise, 0);
+  sim::RotorCommandQueue commands(1000, sc.command_timeout_ns);
+  bool command_timed_out = false;
+  Eigen::VectorXd omega_due;
+
+  // --- the participants -----------------------------------------------------------------------------
+  LockstepController controller(sc.model, sc.gains, sc.controller);
+  LockstepTrajectory trajectory(sc.timeline);
+  std::unique_ptr<LockstepObserver> observer;
+  if (sc.use_observer) observer.reset(new LockstepObserver(sc.model, sc.observer, sc.observer_stale_timeout));
+  std::unique_ptr<LockstepAdmittance> admittance;
+  if (o.admittance) admittance.reset(new LockstepAdmittance(sc.admittance, sc.admittance_settings));
+  if (o.start_hovering) controller.armAtStart();
+  const bool acceleration = sc.use_observer && sc.observer.mode == "acceleration";
+  bool tare_requested = o.tare_at < 0.0;
+
+  const int64_t n_states = std::llround(o.duration * 1e9 / static_cast<double>(sc.period_ns));
+  read(world->state(0), &noise);  // waitForParticipants' buildState(): its draws are never published
+  StateSample out;
+  std::vector<TimelineAction> actions;
+  int64_t k = 0;
+  for (;; ++k) {
+    const int64_t t = world->timeNs();
+    const sim::SimVehicleState& s = world->state(0);
+    out.t_ns = t;
+    out.odometry = read(s, &noise);
+    out.truth = s.x;
+    out.external_mean_B = s.external_mean_B;
+    out.push_B = s.push_B;
+
+    // Every participant answers t_k (inputs stamped t_{k-1} only: nothing of t_k is delivered yet).
+    ControlState x;
+    Eigen::Vector3d v_B;
+    if (!readOdometry(out.odometry, &x.p_W, &x.R_W_B, &v_B, &x.omega_B))
+      throw std::runtime_error("state t = " + std::to_string(1e-9 * t) + " s is not a valid odometry");
+    x.v_W = x.R_W_B * v_B;
+    out.command = controller.answer(t, x);
+    out.armed = controller.armed();
+    out.allocation_saturated = controller.allocationSaturated();
+    actions.clear();
+    out.nominal = trajectory.answer(t, out.odometry.p_W, &actions);
+    out.tared = false;
+    if (observer) {
+      if (!tare_requested && t >= std::llround(o.tare_at * 1e9)) {
+        observer->requestTare();  // the `tare` service, called before this state is answered
+        tare_requested = true;
+      }
+      ObserverMeasurement m;
+      m.p_W = x.p_W;
+      m.R_W_B = x.R_W_B;
+      m.v_B = v_B;
+      m.omega_B = x.omega_B;
+      m.rotor_speeds = s.x.rotor_speeds;  // motor_speed/measured (no noise)
+      if (acceleration) m.specific_force_B = out.odometry.specific_force_B;  // imu (its gyro = odometry's rate)
+      out.estimate_B = observer->answer(t, m, &out.tared);
+    }
+    out.reference = admittance ? admittance->answer(t, x.p_W, x.R_W_B) : out.nominal;
+
+    // Deliver the answers stamped t_k (used from t_{k+1} on).
+    for (TimelineAction a : actions) {
+      if (a == TimelineAction::kTakeoff) controller.takeoff();
+      if (a == TimelineAction::kLand) controller.land();
+    }
+    if (admittance) {
+      admittance->nominal(t, out.nominal);
+      if (observer) admittance->estimate(t, out.estimate_B);
+      if (out.tared) admittance->bias(t);
+    }
+    controller.reference(t, out.reference);
+    if (observer && sc.controller.disturbance_feedback) controller.estimate(t, out.estimate_B);
+    // multirotor_sim onCommand: clamp to omega_max, act from t_k + delay.
+    Eigen::VectorXd omega = out.command;
+    for (int i = 0; i < omega.size(); ++i) omega(i) = std::min(omega(i), sc.vehicle.rotors[i].omega_max);
+    commands.push(t, t + sc.command_delay_ns, omega);
+    if (command_timed_out) command_timed_out = false;
+
+    if (!on_state(out) || k >= n_states) break;
+
+    // multirotor_sim stepPeriod().
+    world->resetExternalMean();
+    for (int j = 0; j < sc.steps_per_period; ++j) {
+      const int64_t ts = world->timeNs();
+      if (commands.popDue(ts, &omega_due)) {
+        world->setRotorCommand(0, omega_due);
+      } else if (!command_timed_out && commands.timedOut(ts)) {
+        command_timed_out = true;
+        world->setRotorCommand(0, Eigen::VectorXd::Zero(sc.vehicle.n()));
+      }
+      world->step();
+    }
+  }
+  return k + 1;
+}
+
+}  // namespace batch
+}  // namespace aerial_phri

@@ -1,0 +1,257 @@
+// Scenario loading for the batch runner: the launch files' YAML files, read with yaml-cpp.
+#include "batch_scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "aerial_phri/control/controller_factory.h"
+#include "aerial_phri/model/controllability.h"
+#include "aerial_phri/model/model_error.h"
+#include "aerial_phri/model/static_wrench_solver.h"
+#include "aerial_phri/model/urdf_loader.h"
+
+namespace aerial_phri {
+namespace batch {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& msg) { throw std::runtime_error(msg); }
+
+YAML::Node loadYaml(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const std::exception& e) {
+    fail(path + ": " + e.what());
+  }
+}
+
+// Every leaf of a YAML map as "a/b/c" -> node (what rosparam load makes of it).
+void flatten(const YAML::Node& n, const std::string& key, std::map<std::string, YAML::Node>* out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      flatten(kv.second, key.empty() ? k : key + "/" + k, out);
+    }
+  } else {
+    (*out)[key] = n;
+  }
+}
+
+std::vector<double> numbers(const YAML::Node& n, const std::string& where) {
+  std::vector<double> v;
+  try {
+    if (n.IsSequence())
+      for (const auto& x : n) v.push_back(x.as<double>());
+    else
+      v.push_back(n.as<double>());
+  } catch (const YAML::Exception&) {
+    fail(where + " must be a number or a list of numbers");
+  }
+  return v;
+}
+
+struct Leaves {
+  std::string file;
+  std::map<std::string, YAML::Node> map;
+  bool has(const std::string& k) const { return map.count(k) > 0; }
+  double num(const std::string& k, double def) const {
+    if (!has(k)) return def;
+    const std::vector<double> v = numbers(map.at(k), file + ": `" + k + "`");
+    if (v.size() != 1) fail(file + ": `" + k + "` must be one number");
+    return v[0];
+  }
+  bool flag(const std::string& k, bool def) const {
+    if (!has(k)) return def;
+    try {
+      return map.at(k).as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(file + ": `" + k + "` must be true or false");
+    }
+  }
+  std::string str(const std::string& k, const std::string& def) const {
+    return has(k) ? map.at(k).as<std::string>() : def;
+  }
+  Vector6d vec6(const std::string& k, const Vector6d& def) const {
+    if (!has(k)) return def;
+    const std::vector<double> v = numbers(map.at(k), file + ": `" + k + "`");
+    if (v.size() != 6) fail(file + ": `" + k + "` must be a list of 6 numbers");
+    return Eigen::Map<const Vector6d>(v.data());
+  }
+};
+
+Leaves leaves(const std::string& path) {
+  Leaves l;
+  l.file = path;
+  const YAML::Node root = loadYaml(path);
+  if (!root.IsMap()) fail(path + " must be a YAML map");
+  flatten(root, "", &l.map);
+  return l;
+}
+
+Eigen::Vector3d vec3(const YAML::Node& n, const std::string& where) {
+  if (!n) return Eigen::Vector3d::Zero();
+  const std::vector<double> v = numbers(n, where);
+  if (v.size() != 3) fail(where + " must be 3 numbers");
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+}  // namespace
+
+sim::Push makePush(double t, double duration, const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                   const Eigen::Vector3d& point_B, bool world_frame, const sim::PushLimits& limits,
+                   const std::string& what) {
+  if (!std::isfinite(t) || t < 0.0 || !std::isfinite(duration) || duration < 0.0)
+    fail(what + ": t and duration must be finite and >= 0");
+  if (!force.allFinite() || !torque.allFinite() || !point_B.allFinite()) fail(what + ": not finite");
+  if (force.norm() > limits.max_force) fail(what + ": force magnitude exceeds push/max_force");
+  if (torque.norm() > limits.max_torque) fail(what + ": torque magnitude exceeds push/max_torque");
+  if (point_B.norm() > limits.max_point) fail(what + ": point is farther than push/max_point");
+  if (duration > limits.max_duration) fail(what + ": duration exceeds push/max_duration");
+  sim::Push p;
+  // rospy.Time.from_sec: secs = int(t), nsecs = int((t - secs) * 1e9) (truncated).
+  const int64_t secs = static_cast<int64_t>(t);
+  const int64_t nsecs = static_cast<int64_t>((t - static_cast<double>(secs)) * 1e9);
+  p.start_ns = secs * 1000000000 + nsecs;
+  p.duration_ns = static_cast<int64_t>(std::llround(duration * 1e9));  // multirotor_sim secondsToNs
+  p.world_frame = world_frame;
+  p.force = force;
+  p.torque = torque;
+  p.point_B = point_B;
+  return p;
+}
+
+Scenario loadScenario(const ScenarioOptions& o) {
+  Scenario s;
+  s.options = o;
+  const std::string cfg = o.pkg_dir + "/config/";
+  const std::string urdf = o.pkg_dir + "/urdf/" + o.vehicle + ".urdf";
+  try {
+    s.vehicle = loadVehicleFromUrdfFile(urdf);
+    s.shape = sim::loadCollisionShapeFromUrdfFile(urdf, s.vehicle.base_link);
+  } catch (const ModelError& e) {
+    fail(urdf + ": " + e.what());
+  }
+  if (!(o.model_scale >= 0.2 && o.model_scale <= 5.0)) fail("model scale must be in [0.2, 5]");
+  s.model = scaledModel(s.vehicle, o.model_scale, o.model_scale);
+  if (!(o.duration > 0.0)) fail("duration must be > 0 s");
+
+  // --- controller: config/<vehicle>_<law>.yaml (the law's gains under <law>/, settings beside) ---
+  const Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml");
+  for (const auto& kv : c.map) {
+    const std::string prefix = o.law + "/";
+    if (kv.first.compare(0, prefix.size(), prefix) == 0)
+      s.gains[kv.first.substr(prefix.size())] = numbers(kv.second, c.file + ": `" + kv.first + "`");
+  }
+  ControllerSettings& cs = s.controller;
+  cs.law = o.law;
+  cs.reference_timeout = c.num("reference_timeout", cs.reference_timeout);
+  cs.descent_speed = c.num("descent_speed", cs.descent_speed);
+  cs.touchdown_lag = c.num("touchdown_lag", cs.touchdown_lag);
+  cs.disturbance_feedback = o.disturbance_feedback;  // flight.launch sets it from its argument
+  cs.disturbance_feedback_cutoff = c.num("disturbance_feedback_cutoff", cs.disturbance_feedback_cutoff);
+  cs.estimate_timeout = c.num("estimate_timeout", cs.estimate_timeout);
+  cs.estimate_max_force = c.num("estimate_max_force", cs.estimate_max_force);
+  cs.estimate_max_torque = c.num("estimate_max_torque", cs.estimate_max_torque);
+  auto lim3 = [&](const char* key, Eigen::Vector3d* v) {
+    const std::string k = std::string("reference_limits/") + key;
+    if (c.has(k)) *v = vec3(c.map.at(k), c.file + ": `" + k + "`");
+  };
+  lim3("workspace_min", &cs.limits.workspace_min_W);
+  lim3("workspace_max", &cs.limits.workspace_max_W);
+  cs.limits.max_speed = c.num("reference_limits/max_speed", cs.limits.max_speed);
+  cs.limits.max_acceleration = c.num("reference_limits/max_acceleration", cs.limits.max_acceleration);
+  cs.limits.max_tilt = c.num("reference_limits/max_tilt", cs.limits.max_tilt);
+
+  // --- observer: config/<vehicle>_observer.yaml ------------------------------------------------
+  s.use_observer = o.observer != "none";
+  if (s.use_observer) {
+    if (o.observer != "momentum" && o.observer != "acceleration")
+      fail("observer must be momentum, acceleration or none, got `" + o.observer + "`");
+    const Leaves b = leaves(cfg + o.vehicle + "_observer.yaml");
+    WrenchObserverParams& p = s.observer;
+    p.mode = o.observer;
+    p.momentum_gain = b.vec6("momentum/gain", p.momentum_gain);
+    p.acceleration_cutoff_hz = b.vec6("acceleration/cutoff_hz", p.acceleration_cutoff_hz);
+    p.tare.automatic = b.flag("tare/automatic", p.tare.automatic);
+    p.tare.min_altitude = b.num("tare/min_altitude", p.tare.min_altitude);
+    p.tare.max_speed = b.num("tare/max_speed", p.tare.max_speed);
+    p.tare.max_rate = b.num("tare/max_rate", p.tare.max_rate);
+    p.tare.hold_time = b.num("tare/hold_time", p.tare.hold_time);
+    p.tare.window = b.num("tare/window", p.tare.window);
+    p.tare.force_frame = b.str("tare/force_frame", p.tare.force_frame);
+    s.observer_stale_timeout = b.num("stale_timeout", s.observer_stale_timeout);
+    const std::string err = p.validate();
+    if (!err.empty()) fail(b.file + ": " + err);
+  }
+
+  // --- admittance: config/<vehicle>_admittance.yaml ------------------------------------------------
+  if (o.admittance) {
+    const Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml");
+    std::map<std::string, std::vector<double>> values;
+    for (const char* key : {"mass", "stiffness", "damping", "damping_ratio", "force_deadband", "torque_deadband",
+                            "max_displacement", "max_velocity", "max_force", "max_torque"})
+      if (a.has(key)) values[key] = numbers(a.map.at(key), a.file + ": `" + key + "`");
+    std::string err = s.admittance.fromMap(values);
+    if (err.empty()) err = s.admittance.validate();
+    if (!err.empty()) fail(a.file + ": " + err);
+    s.admittance.shape_roll_pitch = analyzeControllability(s.vehicle).fully_actuated;
+    AdmittanceSettings& as = s.admittance_settings;
+    as.compliant = o.compliant;  // flight.launch: <param name="compliant" value="$(arg compliant)"/>
+    as.engage_after = o.start_hovering ? 0.0 : a.num("engage_after", 0.0);
+    as.estimate_timeout = a.num("estimate_timeout", 0.05);
+    as.wait_for_tare = s.use_observer;  // flight.launch: wait_for_tare = use_observer
+  }
+
+  // --- timeline and start -------------------------------------------------------------------------
+  if (o.start_hovering) {
+    s.initial_position_W = Eigen::Vector3d(0.0, 0.0, o.hover_height);
+    const StaticWrenchSolution h = solveHover(s.vehicle, s.world.gravity);
+    if (!h.feasible()) fail(urdf + ": hover is not feasible: " + h.reason);
+    s.initial_rotor_speeds = h.omega;
+    s.timeline.name = "hold";
+    s.timeline.end_time = o.duration;
+    s.timeline.start_from_odometry = false;
+    s.timeline.start_position_W = s.initial_position_W;
+  } else {
+    const std::string path =
+        o.timeline_file.empty() ? cfg + "timeline_push_interaction.yaml" : o.timeline_file;
+    try {
+      s.timeline = loadTimelineFile(path);
+    } catch (const TimelineError& e) {
+      fail(path + ": " + e.what());
+    }
+  }
+  const std::string err = s.timeline.validate();
+  if (!err.empty()) fail("timeline: " + err);
+
+  // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------
+  if (o.pushes_file != "none") {
+    const std::string path = o.pushes_file.empty() ? cfg + "pushes_interaction.yaml" : o.pushes_file;
+    const YAML::Node root = loadYaml(path);
+    const YAML::Node list = root["pushes"];
+    if (list && !list.IsSequence()) fail(path + ": `pushes` must be a list");
+    std::vector<std::pair<double, sim::Push>> sorted;
+    for (size_t i = 0; list && i < list.size(); ++i) {
+      const YAML::Node e = list[i];
+      const std::string where = path + ": pushes[" + std::to_string(i) + "]";
+      if (!e["t"]) fail(where + " needs a time t (s)");
+      const double t = e["t"].as<double>();
+      const double d = e["duration"] ? e["duration"].as<double>() : 0.0;
+      const std::string frame = e["frame"] ? e["frame"].as<std::string>() : "world";
+      if (frame != "world" && frame != "base_link") fail(where + ".frame must be world or base_link");
+      sorted.emplace_back(t, makePush(t, d, vec3(e["force"], where + ".force"), vec3(e["torque"], where + ".torque"),
+                                      vec3(e["point"], where + ".point"), frame == "world", s.push_limits, where));
+    }
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });  // push_script sorts by t
+    for (const auto& p : sorted) s.pushes.push_back(p.second);
+  }
+  return s;
+}
+
+}  // namespace batch
+}  // namespace aerial_phri

@@ -1,0 +1,93 @@
+#pragma once
+/**
+ * @file batch_scenario.h
+ * @brief One scenario of the batch runner: the vehicle, law and gains, observer, admittance,
+ *        timeline and pushes, read from the same YAML files flight.launch and
+ *        push_interaction.launch load (urdf/<vehicle>.urdf, config/<vehicle>_<law>.yaml,
+ *        config/<vehicle>_observer.yaml, config/<vehicle>_admittance.yaml,
+ *        config/timeline_*.yaml, config/pushes_*.yaml), with the launch files' overrides
+ *        (model scale, compliant, disturbance feedback, wait_for_tare) as options.
+ *
+ * Simulator settings are multirotor_sim's defaults (flight.launch sets none but noise): 500 Hz
+ * control, 1 kHz physics, command delay one period, command timeout 0.2 s, the default ground.
+ * Errors throw std::runtime_error naming the file and key.
+ */
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aerial_phri/control/controller_gains.h"
+#include "aerial_phri/estimation/wrench_observer_params.h"
+#include "aerial_phri/interaction/admittance_params.h"
+#include "aerial_phri/model/vehicle_params.h"
+#include "aerial_phri/sim/collision_shape.h"
+#include "aerial_phri/sim/push_schedule.h"
+#include "aerial_phri/sim/world_params.h"
+#include "aerial_phri/trajectory/timeline.h"
+#include "lockstep_participants.h"
+
+namespace aerial_phri {
+namespace batch {
+
+/// What a user chooses (command line); the files are found under pkg_dir as the launch files do.
+struct ScenarioOptions {
+  std::string pkg_dir;                     ///< the package (source tree or share directory)
+  std::string vehicle = "hexarotor_tilted";
+  std::string law = "super_twisting";
+  std::string timeline_file;               ///< empty: config/timeline_push_interaction.yaml
+  std::string pushes_file;                 ///< empty: config/pushes_interaction.yaml; "none": no pushes
+  std::string observer = "momentum";       ///< momentum | acceleration | none
+  bool admittance = true;
+  bool compliant = true;
+  bool disturbance_feedback = true;
+  double model_scale = 0.9;                ///< mass and inertia (push_interaction.launch model_scale)
+  bool noise = true;
+  uint64_t noise_seed = 1;
+  double duration = 42.0;                  ///< s of sim time (states t_0 ... t_N, N = duration / period)
+  /// Start hovering at `hover_height` (m) with hover rotor speeds and the controller armed, the
+  /// timeline replaced by a hold there (a sweep trial needs no take-off); the admittance then
+  /// engages after the observer's tare only (engage_after 0).
+  bool start_hovering = false;
+  double hover_height = 1.0;
+  double tare_at = -1.0;                   ///< s: `tare` service call at the first state >= this; < 0: none
+};
+
+struct Scenario {
+  ScenarioOptions options;
+  // Simulator (multirotor_sim defaults).
+  sim::WorldParams world;
+  int64_t period_ns = 2000000;
+  int steps_per_period = 2;
+  int64_t command_delay_ns = 2000000;
+  int64_t command_timeout_ns = 200000000;
+  sim::PushLimits push_limits;
+  VehicleParams vehicle;                 ///< the URDF (the world's physics)
+  sim::CollisionShape shape;
+  Eigen::Vector3d initial_position_W = Eigen::Vector3d::Zero();
+  Eigen::VectorXd initial_rotor_speeds;  ///< empty: 0
+  std::vector<sim::Push> pushes;         ///< as the simulator accepts them from push_script.py
+  // Participants.
+  VehicleParams model;                   ///< the controller's and observer's (scaled)
+  GainMap gains;
+  ControllerSettings controller;
+  Timeline timeline;
+  bool use_observer = true;
+  WrenchObserverParams observer;
+  double observer_stale_timeout = 0.05;
+  AdmittanceParams admittance;
+  AdmittanceSettings admittance_settings;
+};
+
+/// Reads and validates everything; throws std::runtime_error naming the file and key.
+Scenario loadScenario(const ScenarioOptions& options);
+
+/// A push as push_script.py sends it (header.stamp = rospy.Time.from_sec(t), duration in s) and
+/// multirotor_sim::onPush accepts it; throws naming `what` if the simulator would reject it.
+sim::Push makePush(double t, double duration, const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                   const Eigen::Vector3d& point_B, bool world_frame, const sim::PushLimits& limits,
+                   const std::string& what);
+
+}  // namespace batch
+}  // namespace aerial_phri

@@ -1,0 +1,311 @@
+// The lockstep participants of the batch runner: each method follows the node function named in
+// its comment (src/nodes/...), on the path where every answer arrives (lockstep_participants.h).
+#include "lockstep_participants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "aerial_phri/common/so3.h"
+#include "aerial_phri/control/controller_factory.h"
+#include "message_emulation.h"
+
+namespace aerial_phri {
+namespace batch {
+
+namespace {
+constexpr size_t kControllerDepth = 8;   // multirotor_controller.cpp kReferenceDepth, kEstimateDepth
+constexpr size_t kAdmittanceDepth = 16;  // admittance_shaper.cpp kDepth
+constexpr double kMaxNominalPosition = 1.0e3, kMaxNominalSpeed = 100.0;  // admittance_shaper.cpp
+}  // namespace
+
+// --- controller: multirotor_controller_setup.cpp (constructor) ------------------------------------
+LockstepController::LockstepController(const VehicleParams& model, const GainMap& gains,
+                                       const ControllerSettings& settings)
+    : settings_(settings), model_(model) {
+  std::string error = settings.limits.validate();
+  if (!error.empty()) throw std::runtime_error("controller reference_limits: " + error);
+  limits_.reset(new ReferenceLimits(settings.limits));
+  law_ = makeController(settings.law, model_, gains, &error);
+  if (!law_) throw std::runtime_error("`" + settings.law + "`: " + error);
+  allocator_.reset(new Allocator(model_));
+  limits_->setFullyActuated(!law_->isUnderactuated());
+  last_safe_command_ = Eigen::VectorXd::Zero(model_.n());
+  answer_ = last_safe_command_;
+  double f_max = 0.0, tau_max = 0.0;
+  for (const Rotor& r : model_.rotors) {
+    const double f = r.thrust(r.omega_max);
+    f_max += f;
+    tau_max += f * r.position_B.norm() + r.km * r.omega_max * r.omega_max;
+  }
+  estimate_max_force_ = settings.estimate_max_force > 0.0 ? settings.estimate_max_force : 2.0 * f_max;
+  estimate_max_torque_ = settings.estimate_max_torque > 0.0 ? settings.estimate_max_torque : 2.0 * tau_max;
+}
+
+// multirotor_controller_lifecycle.cpp onTakeoff / onLand.
+bool LockstepController::takeoff() {
+  if (mode_ == Mode::kArmed) return true;
+  if (mode_ != Mode::kDisarmed || !have_odometry_) return false;
+  law_->reset();
+  mode_ = Mode::kArmed;
+  return true;
+}
+
+void LockstepController::armAtStart() {
+  law_->reset();
+  mode_ = Mode::kArmed;
+}
+
+void LockstepController::land() {
+  if (mode_ != Mode::kArmed) return;
+  descent_start_ = step_stamp_;
+  descent_origin_W_ = odometry_state_.p_W;
+  descent_yaw_ = rollPitchYaw(odometry_state_.R_W_B)(2);
+  mode_ = Mode::kLanding;
+}
+
+// multirotor_controller.cpp onReference (after fromReferenceMsg).
+void LockstepController::reference(int64_t stamp, const TrajectoryPoint& point) {
+  if (!limits_->accept(point)) return;  // the last accepted reference is held
+  if (!references_.empty() && stamp < references_.back().stamp) return;
+  if (!references_.empty() && stamp == references_.back().stamp) references_.pop_back();
+  references_.push_back(Stamped{stamp, point});
+  while (references_.size() > kControllerDepth) references_.pop_front();
+}
+
+// multirotor_controller.cpp onEstimate.
+void LockstepController::estimate(int64_t stamp, const BodyWrench& w) {
+  StampedWrench e{stamp, w.force_B, w.torque_B};
+  if (!e.force_B.allFinite() || !e.torque_B.allFinite() || e.force_B.norm() > estimate_max_force_ ||
+      e.torque_B.norm() > estimate_max_torque_) {
+    e.force_B.setZero();
+    e.torque_B.setZero();
+  }
+  if (!estimates_.empty() && stamp < estimates_.back().stamp) return;
+  if (!estimates_.empty() && stamp == estimates_.back().stamp) estimates_.pop_back();
+  estimates_.push_back(e);
+  while (estimates_.size() > kControllerDepth) estimates_.pop_front();
+}
+
+// multirotor_controller.cpp referenceFor.
+TrajectoryPoint LockstepController::referenceFor(int64_t stamp, const ControlState& x) {
+  const Stamped* r = nullptr;
+  for (auto it = references_.rbegin(); it != references_.rend(); ++it) {
+    if (it->stamp < stamp) {
+      r = &*it;
+      break;
+    }
+  }
+  TrajectoryPoint point;
+  if (!r) {
+    point.p_W = x.p_W;
+    point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(x.R_W_B)(2));
+    return point;
+  }
+  if (durationSec(stamp - r->stamp) <= settings_.reference_timeout) return r->point;
+  point.p_W = r->point.p_W;
+  point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(r->point.R_W_B)(2));
+  return point;
+}
+
+// multirotor_controller.cpp applyDisturbanceFeedback.
+void LockstepController::applyDisturbanceFeedback(int64_t stamp, const ControlState& x, double dt) {
+  if (!settings_.disturbance_feedback) return;
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), torque_B = Eigen::Vector3d::Zero();
+  const StampedWrench* e = nullptr;
+  for (auto it = estimates_.rbegin(); it != estimates_.rend(); ++it) {
+    if (it->stamp < stamp) {
+      e = &*it;
+      break;
+    }
+  }
+  const bool usable = mode_ == Mode::kArmed || mode_ == Mode::kLanding;
+  if (e && durationSec(stamp - e->stamp) <= settings_.estimate_timeout) {
+    force_W = x.R_W_B * e->force_B;
+    torque_B = e->torque_B;
+  }
+  if (!usable) {
+    force_W.setZero();
+    torque_B.setZero();
+  }
+  if (settings_.disturbance_feedback_cutoff > 0.0) {
+    if (!have_filtered_) {
+      filtered_force_W_ = force_W;
+      filtered_torque_B_ = torque_B;
+      have_filtered_ = true;
+    } else {
+      const double tau = 1.0 / (2.0 * M_PI * settings_.disturbance_feedback_cutoff);
+      const double alpha = 1.0 - std::exp(-dt / tau);
+      filtered_force_W_ += alpha * (force_W - filtered_force_W_);
+      filtered_torque_B_ += alpha * (torque_B - filtered_torque_B_);
+    }
+    force_W = filtered_force_W_;
+    torque_B = filtered_torque_B_;
+  }
+  law_->setWrenchCompensation(force_W, torque_B);
+}
+
+// multirotor_controller_lifecycle.cpp descentReference.
+TrajectoryPoint LockstepController::descentReference(int64_t stamp) const {
+  TrajectoryPoint r;
+  const double tau = std::max(0.0, durationSec(stamp - descent_start_));
+  r.p_W = descent_origin_W_ - settings_.descent_speed * tau * Eigen::Vector3d::UnitZ();
+  r.v_W = -settings_.descent_speed * Eigen::Vector3d::UnitZ();
+  r.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, descent_yaw_);
+  return r;
+}
+
+// multirotor_controller.cpp onOdometry (every input in) -> step.
+const Eigen::VectorXd& LockstepController::answer(int64_t stamp, const ControlState& x) {
+  have_odometry_ = true;
+  odometry_state_ = x;
+  const double dt = have_step_ ? std::max(0.0, durationSec(stamp - step_stamp_)) : 0.0;
+  have_step_ = true;
+  step_stamp_ = stamp;
+  saturated_ = false;
+  if (mode_ == Mode::kDisarmed) {
+    answer_.setZero();
+    return answer_;
+  }
+  const TrajectoryPoint point = mode_ == Mode::kLanding ? descentReference(stamp) : referenceFor(stamp, x);
+  applyDisturbanceFeedback(stamp, x, dt);
+  law_->setIntegrationEnabled(mode_ == Mode::kArmed);
+  if (!law_->update(x, toControlReference(point), dt) || !allocator_->allocate(law_->wrench())) {
+    answer_ = last_safe_command_;
+    return answer_;
+  }
+  saturated_ = allocator_->saturated();
+  law_->setAllocationSaturated(saturated_);
+  last_safe_command_ = allocator_->omega();
+  if (mode_ == Mode::kLanding && x.p_W.z() - point.p_W.z() > settings_.touchdown_lag) {
+    mode_ = Mode::kDisarmed;
+    law_->reset();
+    last_safe_command_.setZero();
+  }
+  if (mode_ == Mode::kDisarmed) answer_.setZero();
+  else answer_ = last_safe_command_;
+  return answer_;
+}
+
+// --- trajectory: trajectory_player.cpp onOdometry ----------------------------------------------
+TrajectoryPoint LockstepTrajectory::answer(int64_t stamp, const Eigen::Vector3d& p_W,
+                                           std::vector<TimelineAction>* actions) {
+  if (!generator_) {
+    if (timeline_.start_from_odometry) timeline_.start_position_W = p_W;
+    generator_.reset(new TrajectoryGenerator(timeline_));
+    t0_ = stamp;
+  }
+  const double t = durationSec(stamp - t0_);
+  for (TimelineAction a : generator_->actionsBetween(last_t_, t)) actions->push_back(a);
+  last_t_ = t;
+  TrajectoryPoint out;
+  referenceRoundTrip(generator_->sample(t), &out);  // a timeline sample is always finite
+  return out;
+}
+
+// --- observer: wrench_observer.cpp resolve ------------------------------------------------------
+LockstepObserver::LockstepObserver(const VehicleParams& model, const WrenchObserverParams& params,
+                                   double stale_timeout)
+    : stale_timeout_(stale_timeout) {
+  std::string error = params.validate();
+  if (!error.empty()) throw std::runtime_error("observer: " + error);
+  observer_ = WrenchObserver::create(model, params, &error);
+  if (!observer_) throw std::runtime_error("observer: " + error);
+}
+
+BodyWrench LockstepObserver::answer(int64_t t, const ObserverMeasurement& m, bool* tared) {
+  *tared = false;
+  double dt = have_update_ ? durationSec(t - update_stamp_) : 0.0;
+  if (have_update_ && dt > stale_timeout_) {
+    observer_->resetEstimator();
+    dt = 0.0;
+  }
+  if (!observer_->update(m, dt)) return BodyWrench();
+  have_update_ = true;
+  update_stamp_ = t;
+  *tared = observer_->taredNow();
+  return observer_->wrench();
+}
+
+// --- admittance: admittance_shaper.cpp ---------------------------------------------------------
+LockstepAdmittance::LockstepAdmittance(const AdmittanceParams& params, const AdmittanceSettings& settings)
+    : settings_(settings), admittance_(new Admittance(params)) {
+  admittance_->setCompliant(false);
+}
+
+void LockstepAdmittance::nominal(int64_t stamp, const TrajectoryPoint& point) {
+  if (point.p_W.norm() > kMaxNominalPosition || point.v_W.norm() > kMaxNominalSpeed) return;
+  if (!nominals_.empty() && stamp < nominals_.back().stamp) return;
+  if (!nominals_.empty() && stamp == nominals_.back().stamp) nominals_.pop_back();
+  nominals_.push_back(Nominal{stamp, point});
+  while (nominals_.size() > kAdmittanceDepth) nominals_.pop_front();
+}
+
+void LockstepAdmittance::estimate(int64_t stamp, const BodyWrench& w) {
+  Estimate e{stamp, true, w.force_B, w.torque_B};
+  const AdmittanceParams& p = admittance_->params();
+  if (!e.force_B.allFinite() || !e.torque_B.allFinite() || e.force_B.norm() > p.max_force ||
+      e.torque_B.norm() > p.max_torque) {
+    e.valid = false;
+    e.force_B.setZero();
+    e.torque_B.setZero();
+  }
+  if (!estimates_.empty() && stamp < estimates_.back().stamp) return;
+  if (!estimates_.empty() && stamp == estimates_.back().stamp) estimates_.pop_back();
+  estimates_.push_back(e);
+  while (estimates_.size() > kAdmittanceDepth) estimates_.pop_front();
+}
+
+void LockstepAdmittance::bias(int64_t stamp) {
+  if (have_bias_) return;
+  have_bias_ = true;
+  bias_stamp_ = stamp;
+}
+
+TrajectoryPoint LockstepAdmittance::answer(int64_t stamp, const Eigen::Vector3d& p_W,
+                                           const Eigen::Matrix3d& R_W_B) {
+  auto done = [&](const TrajectoryPoint& out) {
+    answered_ = out;
+    answered_stamp_ = stamp;
+    have_answer_ = true;
+    R_prev_W_B_ = R_W_B;
+    return out;
+  };
+  if (!have_answer_) {  // the first state: hold its pose
+    TrajectoryPoint hold, out;
+    hold.p_W = p_W;
+    hold.R_W_B = R_W_B;
+    first_stamp_ = stamp;
+    referenceRoundTrip(hold, &out);
+    return done(out);
+  }
+  const int64_t prev = answered_stamp_;
+  const Nominal* nominal = nullptr;
+  const Estimate* estimate = nullptr;
+  for (auto it = nominals_.rbegin(); it != nominals_.rend() && !nominal; ++it)
+    if (it->stamp <= prev) nominal = &*it;  // nominalAt(prev), else nominalBefore(prev)
+  for (auto it = estimates_.rbegin(); it != estimates_.rend() && !estimate; ++it)
+    if (it->stamp <= prev) estimate = &*it;
+  if (estimate && estimate->stamp != prev && durationSec(prev - estimate->stamp) > settings_.estimate_timeout)
+    estimate = nullptr;
+  const bool engaged = durationSec(stamp - first_stamp_) >= settings_.engage_after &&
+                       (!settings_.wait_for_tare || (have_bias_ && prev >= bias_stamp_));
+  admittance_->setCompliant(engaged && settings_.compliant);
+  if (nominal) admittance_->setNominal(nominal->point);
+  if (estimate && estimate->valid)
+    admittance_->setWrench(estimate->force_B, estimate->torque_B, R_prev_W_B_);
+  else
+    admittance_->clearWrench();
+  const double dt = durationSec(stamp - prev);
+  if (!admittance_->update(dt)) {
+    admittance_->clearWrench();
+    if (!admittance_->update(dt)) return done(answered_);
+  }
+  if (!nominal) return done(answered_);
+  TrajectoryPoint out;
+  if (!referenceRoundTrip(admittance_->shaped(), &out)) return done(answered_);
+  return done(out);
+}
+
+}  // namespace batch
+}  // namespace aerial_phri

@@ -1,0 +1,189 @@
+#pragma once
+/**
+ * @file lockstep_participants.h
+ * @brief The four lockstep participants of flight.launch (controller, trajectory player, wrench
+ *        observer, admittance) as the batch runner runs them: the same core classes, fed in the
+ *        same order with the same numbers as the ROS nodes feed them, without ROS.
+ *
+ * Each mirrors the lockstep path of its node (src/nodes/multirotor_controller.cpp,
+ * trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
+ * computed from the state t_k and the other participants' outputs stamped t_{k-1}; the runner
+ * delivers each output after every participant answered t_k, which is what the nodes' "newest
+ * stamped before t_k" and pending_ logic amount to when every answer arrives. What the nodes do
+ * only when a message is missing, late, foreign or from a restarted clock (failsafes, holds,
+ * time-jump resets, wall-clock waits) has no counterpart here: in a batch run nothing is late.
+ *
+ * Why a replica and not a shared class: the node logic sits in node classes that other work
+ * edits at the same time (subscriptions, the executor); factoring it out is the better end state
+ * and this file names, per method, the node function it follows. Stamps are int64 ns, dt are
+ * computed as ros::Duration::toSec() (message_emulation.h).
+ */
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aerial_phri/control/allocator.h"
+#include "aerial_phri/control/controller_gains.h"
+#include "aerial_phri/control/reference_limits.h"
+#include "aerial_phri/control/wrench_controller.h"
+#include "aerial_phri/estimation/wrench_observer.h"
+#include "aerial_phri/interaction/admittance.h"
+#include "aerial_phri/trajectory/trajectory_generator.h"
+
+namespace aerial_phri {
+namespace batch {
+
+/// The controller node's behaviour settings the lockstep path uses (multirotor_controller_params.h).
+struct ControllerSettings {
+  std::string law = "super_twisting";
+  double reference_timeout = 0.1;  ///< s
+  double descent_speed = 0.3;      ///< m/s
+  double touchdown_lag = 0.2;      ///< m
+  bool disturbance_feedback = false;
+  double disturbance_feedback_cutoff = 0.0;  ///< Hz, 0: none
+  double estimate_timeout = 0.05;            ///< s
+  double estimate_max_force = 0.0;           ///< N, 0: twice the rotors' maximum
+  double estimate_max_torque = 0.0;          ///< N m, 0: twice the rotors' maximum
+  ReferenceLimitsParams limits;
+};
+
+/// MultirotorController's lockstep path: takeoff / land, the reference and the estimate stamped
+/// before t_k, disturbance feedback, the law, the allocator.
+class LockstepController {
+ public:
+  /// model: the controller's (scaled) model. Throws std::runtime_error naming the parameter.
+  LockstepController(const VehicleParams& model, const GainMap& gains, const ControllerSettings& settings);
+
+  /// onTakeoff: armed from the next state (refused, false, before the first state).
+  bool takeoff();
+  /// Armed before the first state (a run that starts hovering; the node cannot do this).
+  void armAtStart();
+  /// onLand: descent from the last state.
+  void land();
+  /// onReference after fromReferenceMsg (the point as read from the message).
+  void reference(int64_t stamp_ns, const TrajectoryPoint& point);
+  /// onEstimate: a bad or absurd estimate counts as zero.
+  void estimate(int64_t stamp_ns, const BodyWrench& w);
+  /// onOdometry -> step(): the rotor speed command answering state stamp_ns (rad/s).
+  const Eigen::VectorXd& answer(int64_t stamp_ns, const ControlState& x);
+
+  bool armed() const { return mode_ == Mode::kArmed; }
+  bool allocationSaturated() const { return saturated_; }
+  const WrenchController& law() const { return *law_; }
+
+ private:
+  enum class Mode { kDisarmed, kArmed, kLanding };
+  struct Stamped {
+    int64_t stamp;
+    TrajectoryPoint point;
+  };
+  struct StampedWrench {
+    int64_t stamp;
+    Eigen::Vector3d force_B, torque_B;
+  };
+  TrajectoryPoint referenceFor(int64_t stamp, const ControlState& x);
+  void applyDisturbanceFeedback(int64_t stamp, const ControlState& x, double dt);
+  TrajectoryPoint descentReference(int64_t stamp) const;
+
+  ControllerSettings settings_;
+  VehicleParams model_;
+  std::unique_ptr<WrenchController> law_;
+  std::unique_ptr<Allocator> allocator_;
+  std::unique_ptr<ReferenceLimits> limits_;
+  double estimate_max_force_ = 0.0, estimate_max_torque_ = 0.0;
+  Mode mode_ = Mode::kDisarmed;
+  std::deque<Stamped> references_;
+  std::deque<StampedWrench> estimates_;
+  bool have_filtered_ = false;
+  Eigen::Vector3d filtered_force_W_ = Eigen::Vector3d::Zero(), filtered_torque_B_ = Eigen::Vector3d::Zero();
+  bool have_step_ = false;
+  int64_t step_stamp_ = 0;
+  bool have_odometry_ = false;
+  ControlState odometry_state_;
+  Eigen::VectorXd last_safe_command_, answer_;
+  int64_t descent_start_ = 0;
+  Eigen::Vector3d descent_origin_W_ = Eigen::Vector3d::Zero();
+  double descent_yaw_ = 0.0;
+  bool saturated_ = false;
+};
+
+/// TrajectoryPlayer::onOdometry: the timeline sample for t_k - t_0 and the timeline's actions.
+class LockstepTrajectory {
+ public:
+  explicit LockstepTrajectory(const Timeline& timeline) : timeline_(timeline) {}
+  /// The reference answering state stamp_ns (position p_W from its odometry), as the reader gets
+  /// it (message round trip); *actions: the takeoff / land requests made before that answer.
+  TrajectoryPoint answer(int64_t stamp_ns, const Eigen::Vector3d& p_W, std::vector<TimelineAction>* actions);
+
+ private:
+  Timeline timeline_;
+  std::unique_ptr<TrajectoryGenerator> generator_;
+  int64_t t0_ = 0;
+  double last_t_ = -1.0;
+};
+
+/// WrenchObserverNode::resolve on the lockstep path: odometry and motor_speed/measured of t_k.
+class LockstepObserver {
+ public:
+  /// model: the controller's (scaled) model. Throws std::runtime_error with the message.
+  LockstepObserver(const VehicleParams& model, const WrenchObserverParams& params, double stale_timeout);
+  void requestTare() { observer_->requestTare(); }
+  /// The estimate answering state stamp_ns; *tared: a tare completed with it (wrench/bias sent).
+  BodyWrench answer(int64_t stamp_ns, const ObserverMeasurement& m, bool* tared);
+  const WrenchObserver& observer() const { return *observer_; }
+
+ private:
+  std::unique_ptr<WrenchObserver> observer_;
+  double stale_timeout_;
+  bool have_update_ = false;
+  int64_t update_stamp_ = 0;
+};
+
+/// The admittance node's behaviour settings (admittance_shaper.h).
+struct AdmittanceSettings {
+  bool compliant = true;
+  double engage_after = 0.0;      ///< s from the first state
+  bool wait_for_tare = false;
+  double estimate_timeout = 0.05;  ///< s
+};
+
+/// AdmittanceShaper::tryAnswer on the lockstep path.
+class LockstepAdmittance {
+ public:
+  /// Throws std::invalid_argument with AdmittanceParams::validate()'s message.
+  LockstepAdmittance(const AdmittanceParams& params, const AdmittanceSettings& settings);
+  void nominal(int64_t stamp_ns, const TrajectoryPoint& point);  ///< onNominal (as read)
+  void estimate(int64_t stamp_ns, const BodyWrench& w);          ///< onEstimate
+  void bias(int64_t stamp_ns);                                   ///< onBias (the first only)
+  /// The reference answering state stamp_ns (odometry pose p_W, R_W_B), as the reader gets it.
+  TrajectoryPoint answer(int64_t stamp_ns, const Eigen::Vector3d& p_W, const Eigen::Matrix3d& R_W_B);
+  const Admittance& admittance() const { return *admittance_; }
+
+ private:
+  struct Nominal {
+    int64_t stamp;
+    TrajectoryPoint point;
+  };
+  struct Estimate {
+    int64_t stamp;
+    bool valid;
+    Eigen::Vector3d force_B, torque_B;
+  };
+  AdmittanceSettings settings_;
+  std::unique_ptr<Admittance> admittance_;
+  std::deque<Nominal> nominals_;
+  std::deque<Estimate> estimates_;
+  bool have_bias_ = false;
+  int64_t bias_stamp_ = 0;
+  bool have_answer_ = false;
+  int64_t first_stamp_ = 0, answered_stamp_ = 0;
+  TrajectoryPoint answered_;
+  Eigen::Matrix3d R_prev_W_B_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace batch
+}  // namespace aerial_phri

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""The batch runner reproduces the lockstep ROS run (see batch_reproduces_ros.test).
+
+Requirement (issue 11): the odometry of aerial_phri_batch and of the ROS run of the same scenario
+and seed agree within 1e-9 m at every stamp t_0 ... t_N. The test also prints the largest
+attitude, velocity and estimate differences, and where the position difference first exceeds
+1e-9 m if it does."""
+import csv
+import math
+import os
+import subprocess
+import sys
+import time
+import unittest
+
+import rosbag
+import roslib.packages
+import rospy
+import rostest
+from std_msgs.msg import String, UInt64
+
+PKG = "aerial_phri"
+REQUIREMENT_M = 1e-9
+
+
+def batch_binary():
+    found = roslib.packages.find_node(PKG, "aerial_phri_batch")
+    return found[0] if found else "aerial_phri_batch"
+
+
+class BatchReproducesRos(unittest.TestCase):
+    def test_odometry_matches(self):
+        ns = "/" + rospy.get_param("~ns", "hex").strip("/")
+        duration = float(rospy.get_param("~duration"))
+        pkg_dir = rospy.get_param("~pkg_dir")
+        done, timeouts = [], [0]
+        rospy.Subscriber(ns + "/recorder/done", String, lambda m: done.append(m.data))
+        rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
+        wall0 = time.time()
+        while not done and not rospy.is_shutdown() and time.time() - wall0 < 200.0:
+            time.sleep(0.05)
+        ros_wall = time.time() - wall0
+        self.assertTrue(done, "the recorder did not close its bag (recorder/done)")
+        ros_odom, ros_est = {}, {}
+        with rosbag.Bag(done[0]) as bag:
+            for topic, m, _ in bag.read_messages():
+                t = m.header.stamp.to_nsec()
+                if topic == ns + "/odometry":
+                    p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
+                    ros_odom[t] = (p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z)
+                elif topic == ns + "/wrench/estimate":
+                    f = m.wrench.force
+                    ros_est[t] = (f.x, f.y, f.z)
+
+        trace = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "aerial_phri_batch_reproduces_ros.csv")
+        cmd = [batch_binary(), "run", "--pkg", pkg_dir, "--duration", repr(duration), "--trace", trace]
+        wall1 = time.time()
+        out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        batch_wall = time.time() - wall1
+        print(out.stdout)
+        self.assertEqual(out.returncode, 0, " ".join(cmd))
+        batch = {}
+        with open(trace) as f:
+            rows = csv.DictReader(line for line in f if not line.startswith("#"))
+            for r in rows:
+                batch[int(r["t_ns"])] = r
+
+        common = sorted(set(ros_odom) & set(batch))
+        dp = dq = dv = df = 0.0
+        first_bad = None
+        for t in common:
+            a, b = ros_odom[t], batch[t]
+            e = math.sqrt(sum((a[i] - float(b[k])) ** 2 for i, k in enumerate(("p_x", "p_y", "p_z"))))
+            dq = max(dq, max(abs(a[3 + i] - float(b[k])) for i, k in enumerate(("q_w", "q_x", "q_y", "q_z"))))
+            dv = max(dv, max(abs(a[7 + i] - float(b[k])) for i, k in enumerate(("v_x", "v_y", "v_z"))))
+            if t in ros_est:
+                df = max(df, max(abs(ros_est[t][i] - float(b[k])) for i, k in enumerate(("est_f_x", "est_f_y", "est_f_z"))))
+            if e > REQUIREMENT_M and first_bad is None:
+                first_bad = (t, e)
+            dp = max(dp, e)
+        print("[batch_reproduces_ros] ROS run: %d states in %.1f s wall (%d lockstep timeouts); batch: %d states "
+              "in %.2f s wall; %d stamps compared" % (len(ros_odom), ros_wall, timeouts[0], len(batch), batch_wall,
+                                                     len(common)))
+        print("[batch_reproduces_ros] max |p_batch - p_ros| = %.3g m (requirement <= %g m); max quaternion "
+              "component %.3g, velocity %.3g m/s, estimate %.3g N" % (dp, REQUIREMENT_M, dq, dv, df))
+        if first_bad:
+            print("[batch_reproduces_ros] first stamp beyond the requirement: t = %.3f s (%.3g m)"
+                  % (1e-9 * first_bad[0], first_bad[1]))
+        n = int(round(duration / 0.002))
+        self.assertGreaterEqual(len(common), n, "stamps missing: ROS %d, batch %d" % (len(ros_odom), len(batch)))
+        self.assertEqual(set(ros_odom), set(batch) & set(ros_odom), "stamps of the ROS run missing in the batch run")
+        self.assertLessEqual(dp, REQUIREMENT_M)
+
+
+if __name__ == "__main__":
+    rospy.init_node("batch_reproduces_ros_test")
+    rostest.rosrun(PKG, "batch_reproduces_ros", BatchReproducesRos, sys.argv)
