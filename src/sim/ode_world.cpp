@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <ode/ode.h>
+#include <ode/threading_impl.h>
 
 #include "aerial_phri/common/so3.h"
 
@@ -31,6 +32,10 @@ struct OdeWorld::Impl {
   dSpaceID space = nullptr;
   dGeomID ground = nullptr;
   dJointGroupID contacts = nullptr;
+  // Each world its own (self-threaded, i.e. serial) step threading implementation: ODE's default
+  // one is a single process-wide instance, so two worlds stepping on two threads (the batch
+  // runner's sweeps) would share it and abort in its fake mutexes. Same results: still serial.
+  dThreadingImplementationID threading = nullptr;
   struct PendingContact {
     dContactGeom geom;
     int v1, v2;  // vehicle indices, -1 = ground
@@ -69,6 +74,9 @@ OdeWorld::OdeWorld(const WorldParams& params) : params_(params), impl_(new Impl)
   dRandSetSeed(0);  // ODE's only randomness (quickstep reordering); fixed anyway
   impl_->owner = this;
   impl_->world = dWorldCreate();
+  impl_->threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(impl_->world, dThreadingImplementationGetFunctions(impl_->threading),
+                                       impl_->threading);
   dWorldSetGravity(impl_->world, 0, 0, -params.gravity);
   dWorldSetAutoDisableFlag(impl_->world, 0);
   dWorldSetContactSurfaceLayer(impl_->world, params.surface_layer);
@@ -85,6 +93,8 @@ OdeWorld::~OdeWorld() {
   vehicles_.clear();
   dJointGroupDestroy(impl_->contacts);
   dSpaceDestroy(impl_->space);  // destroys the geoms in it
+  dWorldSetStepThreadingImplementation(impl_->world, nullptr, nullptr);
+  dThreadingFreeImplementation(impl_->threading);
   dWorldDestroy(impl_->world);
   dCloseODE();
 }
