@@ -45,7 +45,7 @@ const char* kUsage =
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
     "  --force MIN:MAX (0.5:3 N)  --direction sphere|horizontal (sphere)  --point-radius R (0 m)\n"
-    "  --push-start MIN:MAX (4:4.5 s)  --push-duration MIN:MAX (3:3 s)  --model-scale MIN:MAX (0.95:1.05)\n"
+    "  --push-start MIN:MAX (3.5:4 s)  --push-duration MIN:MAX (2.5:2.5 s)  --model-scale MIN:MAX (0.97:1.03)\n"
     "  --sweep-seed N (1): run i uses push seed N + i and noise seed N + i\n";
 
 bool parseBool(const std::string& v, const std::string& key) {

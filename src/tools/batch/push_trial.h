@@ -38,9 +38,9 @@ struct TrialRanges {
   Range force{0.5, 3.0};          ///< |F|, N
   std::string direction = "sphere";  ///< sphere: uniform on the unit sphere; horizontal: in x-y
   double point_radius = 0.0;      ///< application point uniform in a ball of this radius, m, body
-  Range push_start{4.0, 4.5};     ///< s
-  Range push_duration{3.0, 3.0};  ///< s
-  Range model_scale{0.95, 1.05};  ///< controller / observer model vs the URDF (mass and inertia)
+  Range push_start{3.5, 4.0};     ///< s
+  Range push_duration{2.5, 2.5};  ///< s
+  Range model_scale{0.97, 1.03};  ///< controller / observer model vs the URDF (mass and inertia)
   uint64_t seed = 1;              ///< run i: parameters from seed + i, noise seed seed + i
 };
 
