@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -97,6 +98,8 @@ int runOnce(const ScenarioOptions& so, const std::string& trace_path) {
     trace.precision(17);
   }
   const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  RunTiming timing;
   const int64_t n = runScenario(sc, [&](const StateSample& s) {
     if (trace) {
       const auto& o = s.odometry;
@@ -108,11 +111,16 @@ int runOnce(const ScenarioOptions& so, const std::string& trace_path) {
             << s.estimate_B.force_B.y() << "," << s.estimate_B.force_B.z() << "\n";
     }
     return true;
-  });
+  }, &timing);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double sim_s = 1e-9 * static_cast<double>(sc.period_ns) * static_cast<double>(n - 1);
-  std::printf("aerial_phri_batch run: %lld states, %.3f s sim in %.3f s wall: %.0fx real time on one core\n",
-              static_cast<long long>(n), sim_s, wall, wall > 0 ? sim_s / wall : 0.0);
+  const double per = timing.periods ? 1e6 / static_cast<double>(timing.periods) : 0.0;
+  std::printf("aerial_phri_batch run: %lld states, %.3f s sim in %.3f s wall (%.3f s CPU): %.0fx real time "
+              "(%.0fx of CPU time) on one core; per %.0f ms period: physics %.2f us, state + participants %.2f us%s\n",
+              static_cast<long long>(n), sim_s, wall, cpu, wall > 0 ? sim_s / wall : 0.0, cpu > 0 ? sim_s / cpu : 0.0,
+              1e3 * sim_s / std::max<int64_t>(1, n - 1), per * timing.physics_s, per * timing.participants_s,
+              trace ? " (and the trace written)" : "");
   return 0;
 }
 
@@ -121,8 +129,8 @@ int sweep(const ScenarioOptions& base, const TrialRanges& ranges, size_t runs, u
   if (out_path.empty()) throw std::runtime_error("sweep needs --out FILE.csv");
   std::ofstream out(out_path);
   if (!out) throw std::runtime_error("cannot write " + out_path);
-  // Check the scenario once up front (a bad file fails here, not in N threads).
-  loadScenario(base);
+  // The files are read once (a bad one fails here, not in N threads); each run copies it.
+  const Scenario scenario = loadScenario(base);
   std::vector<TrialResult> results(runs);
   std::atomic<size_t> next{0}, done{0};
   std::mutex error_mutex;
@@ -131,7 +139,7 @@ int sweep(const ScenarioOptions& base, const TrialRanges& ranges, size_t runs, u
   auto worker = [&]() {
     for (size_t i = next++; i < runs; i = next++) {
       try {
-        results[i] = runTrial(base, ranges, i);
+        results[i] = runTrial(scenario, ranges, i);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (first_error.empty()) first_error = "run " + std::to_string(i) + ": " + e.what();

@@ -1,6 +1,7 @@
 // One lockstep run without ROS (batch_run.h): multirotor_sim's loop with the participants inline.
 #include "batch_run.h"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -46,7 +47,10 @@ sim::SensorReading read(const sim::SimVehicleState& s, sim::SensorNoise* noise) 
 
 }  // namespace
 
-int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSample&)>& on_state) {
+int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSample&)>& on_state,
+                    RunTiming* timing) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point t_a, t_b;
   const ScenarioOptions& o = sc.options;
   // --- the simulator: multirotor_sim's world, noise, command queue --------------------------------
   sim::SimVehicleConfig c;
@@ -95,6 +99,7 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   std::vector<TimelineAction> actions;
   int64_t k = 0;
   for (;; ++k) {
+    if (timing) t_a = Clock::now();
     const int64_t t = world->timeNs();
     const sim::SimVehicleState& s = world->state(0);
     out.t_ns = t;
@@ -149,7 +154,12 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     commands.push(t, t + sc.command_delay_ns, omega);
     if (command_timed_out) command_timed_out = false;
 
+    if (timing) {
+      t_b = Clock::now();
+      timing->participants_s += std::chrono::duration<double>(t_b - t_a).count();
+    }
     if (!on_state(out) || k >= n_states) break;
+    if (timing) t_a = Clock::now();
 
     // multirotor_sim stepPeriod().
     world->resetExternalMean();
@@ -162,6 +172,10 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
         world->setRotorCommand(0, Eigen::VectorXd::Zero(sc.vehicle.n()));
       }
       world->step();
+    }
+    if (timing) {
+      timing->physics_s += std::chrono::duration<double>(Clock::now() - t_a).count();
+      ++timing->periods;
     }
   }
   return k + 1;

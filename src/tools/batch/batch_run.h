@@ -45,10 +45,18 @@ struct StateSample {
   bool tared = false;                   ///< the observer completed a tare with this answer
 };
 
+/// Where a run's time goes (thread CPU time would need a syscall per period: steady clock, s).
+struct RunTiming {
+  double physics_s = 0.0;       ///< stepping the ODE world (with the command queue)
+  double participants_s = 0.0;  ///< the state (noise) and every participant's answer
+  int64_t periods = 0;
+};
+
 /// Runs states t_0 ... t_N (N = duration / period) and calls on_state for each; returns the
 /// number of states. on_state returning false stops the run early. Throws std::runtime_error for
 /// a scenario the nodes would refuse at start-up.
-int64_t runScenario(const Scenario& scenario, const std::function<bool(const StateSample&)>& on_state);
+int64_t runScenario(const Scenario& scenario, const std::function<bool(const StateSample&)>& on_state,
+                    RunTiming* timing = nullptr);
 
 }  // namespace batch
 }  // namespace aerial_phri

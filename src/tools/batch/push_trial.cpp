@@ -7,6 +7,9 @@
 #include <limits>
 #include <random>
 
+#include <stdexcept>
+
+#include "aerial_phri/control/controller_factory.h"
 #include "batch_run.h"
 
 namespace aerial_phri {
@@ -38,7 +41,7 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-TrialResult runTrial(const ScenarioOptions& base, const TrialRanges& ranges, size_t run) {
+TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run) {
   TrialResult r;
   r.run = run;
   r.seed = ranges.seed + run;
@@ -53,11 +56,13 @@ TrialResult runTrial(const ScenarioOptions& base, const TrialRanges& ranges, siz
   r.push_start = uniform(rng, ranges.push_start);
   r.push_duration = uniform(rng, ranges.push_duration);
 
-  ScenarioOptions o = base;
-  o.model_scale = r.model_scale;
-  o.noise_seed = r.seed;
+  Scenario sc = base;  // the files are read once; this run's model scale and seed
+  if (!(r.model_scale >= 0.2 && r.model_scale <= 5.0)) throw std::runtime_error("model scale must be in [0.2, 5]");
+  sc.options.model_scale = r.model_scale;
+  sc.options.noise_seed = r.seed;
+  sc.model = scaledModel(sc.vehicle, r.model_scale, r.model_scale);
+  const ScenarioOptions& o = sc.options;
   r.compliant = o.compliant;
-  Scenario sc = loadScenario(o);
   const Eigen::Vector3d F_W = r.force * r.direction_W;
   sc.pushes.push_back(makePush(r.push_start, r.push_duration, F_W, Eigen::Vector3d::Zero(), r.point_B, true,
                                sc.push_limits, "sampled push"));

@@ -58,8 +58,9 @@ struct TrialResult {
   double sim_time = 0.0;  ///< s simulated
 };
 
-/// Samples run `run`'s parameters from `ranges`, runs it on `base` (hovering) and measures it.
-TrialResult runTrial(const ScenarioOptions& base, const TrialRanges& ranges, size_t run);
+/// Samples run `run`'s parameters from `ranges`, runs it on `base` (loaded once with
+/// loadScenario; hovering, no pushes of its own) and measures it.
+TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run);
 
 void writeTrialCsv(std::ostream& out, const std::vector<TrialResult>& results);
 /// Medians and ranges of the figures, printed to stdout.
