@@ -2,17 +2,35 @@
 # classes and the ODE world without ROS (src/tools/batch/, docs/batch.md). It sees no ROS include
 # directory: the include_directories(SYSTEM catkin) of the top CMakeLists would leak in, so the
 # target drops them.
-add_executable(aerial_phri_batch
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_main.cpp
+find_package(Threads REQUIRED)
+add_library(aerial_phri_batch_lib STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_scenario.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/lockstep_participants.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/push_trial.cpp)
+set_property(TARGET aerial_phri_batch_lib PROPERTY INCLUDE_DIRECTORIES "")
+target_include_directories(aerial_phri_batch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch)
+target_link_libraries(aerial_phri_batch_lib PUBLIC aerial_phri_sim Threads::Threads)  # yaml-cpp comes with the core
+add_executable(aerial_phri_batch ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_main.cpp)
 set_property(TARGET aerial_phri_batch PROPERTY INCLUDE_DIRECTORIES "")
-find_package(Threads REQUIRED)
-target_link_libraries(aerial_phri_batch aerial_phri_sim Threads::Threads)  # yaml-cpp comes with the core
+target_link_libraries(aerial_phri_batch aerial_phri_batch_lib)
 target_compile_definitions(aerial_phri_batch PRIVATE AERIAL_PHRI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS aerial_phri_batch RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# test/unit/batch_*_test.cpp are made gtest binaries by the top CMakeLists after this file is
+# included (linked to the core only): link them to the batch library once they exist.
+function(aerial_phri_link_batch_unit_tests)
+  file(GLOB batch_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/batch_*_test.cpp)
+  foreach(test_src ${batch_unit_tests})
+    get_filename_component(test_name ${test_src} NAME_WE)
+    if(TARGET ${test_name})
+      target_link_libraries(${test_name} aerial_phri_batch_lib)
+    endif()
+  endforeach()
+endfunction()
+if(CATKIN_ENABLE_TESTING)
+  cmake_language(DEFER CALL aerial_phri_link_batch_unit_tests)
+endif()
 
 # The reproduction rostest: the ROS run of the main job's scenario vs aerial_phri_batch.
 if(CATKIN_ENABLE_TESTING)
