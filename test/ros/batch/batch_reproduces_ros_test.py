@@ -86,6 +86,16 @@ class BatchReproducesRos(unittest.TestCase):
         if first_bad:
             print("[batch_reproduces_ros] first stamp beyond the requirement: t = %.3f s (%.3g m)"
                   % (1e-9 * first_bad[0], first_bad[1]))
+        # The comparison can fail: the batch run with another noise seed must differ from the ROS run.
+        other = trace + ".seed2.csv"
+        subprocess.run(cmd[:-1] + [other, "--seed", "2"], stdout=subprocess.DEVNULL, check=True)
+        with open(other) as f:
+            rows = csv.DictReader(line for line in f if not line.startswith("#"))
+            dp_other = max(math.sqrt(sum((ros_odom[int(r["t_ns"])][i] - float(r[k])) ** 2
+                                         for i, k in enumerate(("p_x", "p_y", "p_z"))))
+                           for r in rows if int(r["t_ns"]) in ros_odom)
+        print("[batch_reproduces_ros] the same batch run with noise seed 2: max difference %.3g m" % dp_other)
+        self.assertGreater(dp_other, 1e3 * REQUIREMENT_M, "the comparison does not see a different seed")
         n = int(round(duration / 0.002))
         self.assertGreaterEqual(len(common), n, "stamps missing: ROS %d, batch %d" % (len(ros_odom), len(batch)))
         self.assertEqual(set(ros_odom), set(batch) & set(ros_odom), "stamps of the ROS run missing in the batch run")
