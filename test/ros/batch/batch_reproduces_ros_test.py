@@ -13,11 +13,13 @@ import sys
 import time
 import unittest
 
-import rosbag
 import roslib.packages
 import rospy
 import rostest
-from std_msgs.msg import String, UInt64
+from aerial_phri.msg import Push
+from geometry_msgs.msg import PointStamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from std_msgs.msg import UInt64
 
 PKG = "aerial_phri"
 REQUIREMENT_M = 1e-9
@@ -33,24 +35,51 @@ class BatchReproducesRos(unittest.TestCase):
         ns = "/" + rospy.get_param("~ns", "hex").strip("/")
         duration = float(rospy.get_param("~duration"))
         pkg_dir = rospy.get_param("~pkg_dir")
-        done, timeouts = [], [0]
-        rospy.Subscriber(ns + "/recorder/done", String, lambda m: done.append(m.data))
-        rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
+        ros_odom, ros_est, timeouts = {}, {}, [0]
+        n = int(round(duration / 0.002))
+        ack = []  # advertised last: the simulator starts once it sees this publisher
+
+        def on_odom(m):
+            if m.header.stamp.to_nsec() > n * 2000000:
+                return  # recorded all: no answer, the simulator stops at the next state
+            p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
+            ros_odom[m.header.stamp.to_nsec()] = (p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z)
+            a = PointStamped()
+            a.header.stamp = m.header.stamp
+            ack[0].publish(a)  # the recorder participant's answer: written, the simulator may go on
+
+        def on_est(m):
+            f = m.wrench.force
+            ros_est[m.header.stamp.to_nsec()] = (f.x, f.y, f.z)
+
+        # The pushes first (as push_script.py sends them: stamped with their sim time), then the
+        # subscriptions that answer the states: the simulator cannot pass t_0 before they are in.
+        push = rospy.Publisher(ns + "/push", Push, queue_size=100)
         wall0 = time.time()
-        while not done and not rospy.is_shutdown() and time.time() - wall0 < 200.0:
+        while push.get_num_connections() == 0 and time.time() - wall0 < 60.0:
+            time.sleep(0.01)
+        self.assertGreater(push.get_num_connections(), 0, "the simulator does not subscribe to push")
+        pushes = sorted(rospy.get_param("~pushes"), key=lambda e: float(e["t"]))
+        for e in pushes:
+            m = Push()
+            m.header.stamp = rospy.Time.from_sec(float(e["t"]))
+            m.header.frame_id = str(e.get("frame", "world"))
+            m.force.x, m.force.y, m.force.z = [float(x) for x in e.get("force", [0, 0, 0])]
+            m.torque.x, m.torque.y, m.torque.z = [float(x) for x in e.get("torque", [0, 0, 0])]
+            m.point.x, m.point.y, m.point.z = [float(x) for x in e.get("point", [0, 0, 0])]
+            m.duration = float(e.get("duration", 0.0))
+            push.publish(m)
+        time.sleep(0.5)  # delivered before the first answer
+        big = dict(queue_size=None, buff_size=2 ** 24, tcp_nodelay=True)
+        rospy.Subscriber(ns + "/wrench/estimate", WrenchStamped, on_est, **big)
+        rospy.Subscriber(ns + "/odometry", Odometry, on_odom, **big)
+        rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
+        ack.append(rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100, tcp_nodelay=True))
+        wall0 = time.time()
+        while len(ros_odom) < n + 1 and not rospy.is_shutdown() and time.time() - wall0 < 200.0:
             time.sleep(0.05)
         ros_wall = time.time() - wall0
-        self.assertTrue(done, "the recorder did not close its bag (recorder/done)")
-        ros_odom, ros_est = {}, {}
-        with rosbag.Bag(done[0]) as bag:
-            for topic, m, _ in bag.read_messages():
-                t = m.header.stamp.to_nsec()
-                if topic == ns + "/odometry":
-                    p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
-                    ros_odom[t] = (p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z)
-                elif topic == ns + "/wrench/estimate":
-                    f = m.wrench.force
-                    ros_est[t] = (f.x, f.y, f.z)
+        ros_odom = dict(ros_odom)
 
         trace = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "aerial_phri_batch_reproduces_ros.csv")
         cmd = [batch_binary(), "run", "--pkg", pkg_dir, "--duration", repr(duration), "--trace", trace]
@@ -78,7 +107,7 @@ class BatchReproducesRos(unittest.TestCase):
             if e > REQUIREMENT_M and first_bad is None:
                 first_bad = (t, e)
             dp = max(dp, e)
-        print("[batch_reproduces_ros] ROS run: %d states in %.1f s wall (%d lockstep timeouts); batch: %d states "
+        print("[batch_reproduces_ros] ROS run: %d states in %.1f s wall with this recorder (%d lockstep timeouts); batch: %d states "
               "in %.2f s wall; %d stamps compared" % (len(ros_odom), ros_wall, timeouts[0], len(batch), batch_wall,
                                                      len(common)))
         print("[batch_reproduces_ros] max |p_batch - p_ros| = %.3g m (requirement <= %g m); max quaternion "
@@ -96,7 +125,6 @@ class BatchReproducesRos(unittest.TestCase):
                            for r in rows if int(r["t_ns"]) in ros_odom)
         print("[batch_reproduces_ros] the same batch run with noise seed 2: max difference %.3g m" % dp_other)
         self.assertGreater(dp_other, 1e3 * REQUIREMENT_M, "the comparison does not see a different seed")
-        n = int(round(duration / 0.002))
         self.assertGreaterEqual(len(common), n, "stamps missing: ROS %d, batch %d" % (len(ros_odom), len(batch)))
         self.assertEqual(set(ros_odom), set(batch) & set(ros_odom), "stamps of the ROS run missing in the batch run")
         self.assertLessEqual(dp, REQUIREMENT_M)
