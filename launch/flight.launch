@@ -33,7 +33,8 @@
   <!-- Benchmarks (bench/interaction_loop_benchmark.py): the simulator stops stepping after
        stop_after s of sim time (0: never) and writes real-time factor and answer latency to
        stats_file. -->
-  <arg name="stop_after" default="0.0"/>
+  <!-- With the report: just past duration, so the simulator idles while the report plots. -->
+  <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05 if arg('report') else 0.0)"/>
   <arg name="stats_file" default=""/>
   <arg name="observer" default="none" doc="momentum | acceleration | none"/>
   <arg name="admittance" default="false" doc="true: reference = admittance(reference/nominal, wrench/estimate)"/>
@@ -49,9 +50,10 @@
   <arg name="admittance_participant" if="$(arg admittance)"
        value=", {name: admittance, topic: reference, node: /$(arg manager), required: false}"/>
   <arg name="admittance_participant" unless="$(arg admittance)" value=""/>
-  <!-- recorder:=true: a Python recorder (the report below, or a test's) answers each state on
-       recorder/ack (any stamped message), so the lockstep run cannot outpace it and it loses no
-       message. Optional participant. On by default when the report runs. -->
+  <!-- recorder:=true: a recorder answers each state on recorder/ack (any stamped message), so the
+       lockstep run cannot outpace it and it loses no message. Optional participant. The report
+       below loads the C++ lockstep_recorder nodelet into this manager (a test may answer from
+       Python instead). On by default when the report runs. -->
   <arg name="recorder" default="$(arg report)"/>
   <arg name="recorder_participant" if="$(arg recorder)"
        value=", {name: recorder, topic: recorder/ack, required: false}"/>
@@ -125,7 +127,10 @@
     </node>
   </group>
 
-  <!-- /usr/bin/python3: the ROS Python, whatever python3 comes first on PATH. -->
+  <!-- The report: records the run with the C++ lockstep_recorder (loaded into this manager as
+       <ns>/recorder, bag <output_dir>/<ns>_<title>.bag, closed at duration), then reads the bag,
+       prints the figures, writes the plots and ends the launch. /usr/bin/python3: the ROS Python,
+       whatever python3 comes first on PATH. output_dir relative: to the caller's directory. -->
   <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report"
         output="screen" required="true" launch-prefix="/usr/bin/python3">
     <rosparam subst_value="true">
@@ -134,7 +139,7 @@
       settle_after: $(arg settle_after)
       output_dir: $(arg output_dir)
       title: $(arg timeline)_$(arg law)
-      lockstep_ack: $(arg recorder)
+      manager: /$(arg manager)
     </rosparam>
   </node>
 </launch>

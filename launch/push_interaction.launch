@@ -4,7 +4,7 @@
      aerial_phri/Push exactly as `rostopic pub` would). The momentum observer estimates the wrench;
      the admittance shapes the reference from it: compliant:=true yields like the mass-spring-damper
      of config/hexarotor_tilted_admittance.yaml, compliant:=false flies the nominal reference
-     (stiff). In lockstep (about 30 s of wall time per run). The report prints, per push, the estimated vs
+     (stiff). In lockstep at full speed, recorded by the C++ lockstep_recorder (a few s of wall time). The report prints, per push, the estimated vs
      the true wrench and the displacement vs F/K, and writes output/hex_<title>.csv and .png.
        roslaunch aerial_phri push_interaction.launch [compliant:=false] [law:=feedback_linearization]
      observer:=none estimate_topic:=wrench/true: the admittance reads the simulator's true
@@ -20,8 +20,11 @@
   <arg name="disturbance_feedback" default="true"/>
   <arg name="output_dir" default="output"/>
   <arg name="duration" default="42.0"/>
-  <!-- Lockstep (deterministic, not at the mercy of machine load); the report answers each state
-       as an optional participant so it loses nothing. lockstep:=false paces to the wall clock. -->
+  <!-- The scripted person (t, wrench, duration per push) -->
+  <arg name="pushes_file" default="$(find aerial_phri)/config/pushes_interaction.yaml"/>
+  <!-- Lockstep (deterministic, not at the mercy of machine load); the report's C++ recorder answers
+       each state as an optional participant so it loses nothing. lockstep:=false paces to the
+       wall clock. -->
   <arg name="lockstep" default="true"/>
   <arg name="title" default="$(eval 'push_interaction_' + ('compliant' if str(compliant).lower() == 'true' else 'stiff'))"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
@@ -40,21 +43,23 @@
     <arg name="disturbance_feedback" value="$(arg disturbance_feedback)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="recorder" value="$(arg lockstep)"/>
-    <!-- The simulator stops stepping once the report has its data (it plots meanwhile). -->
-    <arg name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
+    <!-- The simulator stops stepping once the recorder has closed its bag (the report plots meanwhile). -->
+    <arg name="stop_after" value="$(eval float(arg('duration')) + 0.05)"/>
   </include>
   <group ns="hex">
     <node pkg="aerial_phri" type="push_script.py" name="person" output="screen"
           launch-prefix="/usr/bin/python3">
-      <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
+      <rosparam command="load" file="$(arg pushes_file)"/>
     </node>
   </group>
-  <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen" required="true"
+  <!-- false: a test reads the report's files after it (the report then does not end the launch) -->
+  <arg name="report_required" default="true"/>
+  <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen" required="$(arg report_required)"
         launch-prefix="/usr/bin/python3">
-    <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
+    <rosparam command="load" file="$(arg pushes_file)"/>
     <rosparam command="load" ns="admittance" file="$(find aerial_phri)/config/hexarotor_tilted_admittance.yaml"/>
     <param name="compliant" value="$(arg compliant)"/>
-    <param name="lockstep_ack" value="$(arg lockstep)"/>
+    <param name="manager" value="/flight_manager"/>
     <rosparam subst_value="true">
       namespaces: [hex]
       duration: $(arg duration)

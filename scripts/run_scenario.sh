@@ -16,7 +16,8 @@ port=$(( 20000 + RANDOM % 20000 ))
 export ROS_MASTER_URI="http://localhost:${port}"
 timeout --signal=INT 900 roslaunch -p "$port" --screen aerial_phri "${scenario}.launch" \
   output_dir:="$out" "$@" > "$log" 2>&1 || true
-# The report's own lines: from its "=== " header to its "plot:" line.
-awk '/^=== /{on=1} on{print} /^  plot: /{on=0}' "$log"
+# The report's own lines: its "=== " headers and the indented lines after them (down to its
+# "plot:" lines), skipping any log line of another node in between.
+awk '/^=== /{on=1} on && (/^=== / || /^  /){print}' "$log"
 echo "[aerial_phri] $scenario took $(( $(date +%s) - start )) s wall; full log: $log"
 grep -q '^=== ' "$log" || { echo "[aerial_phri] scenario produced no report"; exit 1; }
