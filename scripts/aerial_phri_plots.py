@@ -6,9 +6,10 @@ the odometry by its header stamp (the lockstep contract: an answer to the state 
 t_k), so the figures do not depend on the message timing. Units: SI and rad (docs/conventions.md);
 the plots show position errors in mm and attitude errors in mrad on their own axes.
 
-The report appends a std_msgs/String on RUN_INFO_TOPIC (YAML: per namespace the vehicle's URDF
-text, the scripted pushes, the admittance stiffness, the title), so `plot_run BAG` needs nothing
-else; without it, `--urdf` gives the rotor limits and the push topic or wrench/true the pushes."""
+The report publishes, latched, a std_msgs/String on <ns>/run_info (YAML: the vehicle's URDF text,
+the scripted pushes, the admittance stiffness, the title) that its recorder writes to the bag, so
+`plot_run BAG` needs nothing else; without it, `--urdf` gives the rotor limits and the push topic
+or wrench/true the pushes."""
 import bisect
 import csv
 import json
@@ -17,10 +18,10 @@ import os
 import struct
 import xml.etree.ElementTree as ET
 
-RUN_INFO_TOPIC = "/aerial_phri/run_info"
+RUN_INFO = "run_info"  # <ns>/run_info, std_msgs/String (YAML), latched by the report
 # The topics a report records per vehicle namespace (relative, docs/conventions.md).
 RECORDED_TOPICS = ["odometry", "reference/nominal", "reference", "wrench/true", "wrench/estimate",
-                   "motor_speed/command", "motor_speed/measured", "push"]
+                   "motor_speed/command", "motor_speed/measured", "push", RUN_INFO]
 
 
 # --- small SO(3) helpers (quaternions x, y, z, w; R_W_B maps body to world) -------------------
@@ -222,7 +223,7 @@ class VehicleRun:
         self.true, self.estimate = Stream(), Stream()
         self.command, self.measured = Stream(), Stream()
         self.push_msgs = []  # (stamp s, duration s, force, torque, frame) as the simulator got them
-        self.info = {}  # this namespace's entry of RUN_INFO_TOPIC
+        self.info = {}  # <ns>/run_info
         self._rows = None
 
     def finish(self):
@@ -310,8 +311,8 @@ def rotor_limits_from_urdf(text):
 
 
 def read_bag(path, namespaces=None):
-    """{ns: VehicleRun} of a bag (namespaces: those with an odometry topic unless given) and the
-    run info dict (empty when the bag has none). Topics of another type than the topic contract's
+    """{ns: VehicleRun} of a bag (namespaces: those with an odometry topic unless given) and
+    {ns: run info} (none when the bag has no <ns>/run_info). Topics of another type than the topic contract's
     are skipped."""
     try:
         msgs = list(iter_bag_messages(path, None))
@@ -338,10 +339,10 @@ def read_bag(path, namespaces=None):
                 k, value = _RAW[kind][1](b)
                 if value is not None:
                     getattr(run, kind).add(k, value)
-        elif topic == RUN_INFO_TOPIC and typ == "std_msgs/String":
+        elif topic.endswith("/" + RUN_INFO) and typ == "std_msgs/String" and topic[:-len(RUN_INFO) - 1] in runs:
             import yaml
             (n,) = _U32.unpack_from(b, 0)
-            info = yaml.safe_load(bytes(b[4:4 + n]).decode()) or {}
+            info[topic[:-len(RUN_INFO) - 1]] = yaml.safe_load(bytes(b[4:4 + n]).decode()) or {}
         elif topic.endswith("/push") and typ == "aerial_phri/Push" and topic[:-len("/push")] in runs:
             _, sec, nsec = _STAMP.unpack_from(b, 0)
             (n,) = _U32.unpack_from(b, 12)
@@ -349,21 +350,9 @@ def read_bag(path, namespaces=None):
             v = struct.unpack_from("<10d", b, 16 + n)  # force, torque, point, duration
             runs[topic[:-len("/push")]].push_msgs.append((sec + 1e-9 * nsec, v[9], v[0:3], v[3:6], frame))
     for ns, run in runs.items():
-        run.info = (info.get("vehicles") or {}).get(ns.strip("/"), {})
+        run.info = info.get(ns, {})
         run.finish()
     return runs, info
-
-
-def append_run_info(path, info):
-    """Appends the run info (YAML in a std_msgs/String on RUN_INFO_TOPIC) to a closed bag."""
-    import rosbag
-    import rospy
-    import yaml
-    from std_msgs.msg import String
-    with rosbag.Bag(path, "a") as bag:
-        end = bag.get_end_time() if bag.get_message_count() else 1e-6
-        bag.write(RUN_INFO_TOPIC, String(data=yaml.safe_dump(info, sort_keys=False)),
-                  rospy.Time.from_sec(max(end, 1e-6)))
 
 
 # --- CSV ------------------------------------------------------------------------------------------
@@ -424,6 +413,39 @@ def _env(t, y):
     return np.concatenate([t2, t[m:]]), np.concatenate([y2, y[m:]])
 
 
+def _np_rpy(q):
+    """Z-Y-X roll, pitch, yaw of quaternions (N, 4: x, y, z, w) (quat_to_rpy, vectorised)."""
+    import numpy as np
+    x, y, z, w = q.T
+    return np.column_stack([np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
+                            np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0)),
+                            np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))])
+
+
+def _np_rotate(q, v, inverse=False):
+    """R(q) v (or R(q)^T v) row by row: v' = v + 2 u x (u x v + w v), u the vector part."""
+    import numpy as np
+    u = -q[:, :3] if inverse else q[:, :3]
+    w = q[:, 3:4]
+    t = np.cross(u, v) + w * v
+    return v + 2 * np.cross(u, t)
+
+
+def _np_attitude_error(q_ref, q):
+    """Rotation vectors of R_ref^T R (attitude_error, vectorised), rad."""
+    import numpy as np
+    u1, w1 = -q_ref[:, :3], q_ref[:, 3:4]
+    u2, w2 = q[:, :3], q[:, 3:4]
+    ev = w1 * u2 + w2 * u1 + np.cross(u1, u2)
+    ew = w1[:, 0] * w2[:, 0] - np.sum(u1 * u2, axis=1)
+    sign = np.where(ew < 0, -1.0, 1.0)
+    ev, ew = ev * sign[:, None], ew * sign
+    sn = np.linalg.norm(ev, axis=1)
+    ang = 2 * np.arctan2(sn, ew)
+    scale = np.where(sn > 1e-12, ang / np.maximum(sn, 1e-300), 0.0)
+    return ev * scale[:, None]
+
+
 def _series(run):
     """The run as numpy arrays (one row per state), cached."""
     import numpy as np
@@ -431,20 +453,21 @@ def _series(run):
         return run._arrays
     rows = run.rows()
     a = dict(t=np.array([r["t"] for r in rows]))
-    a["p"] = np.array([r["p"] for r in rows])
-    a["nom_p"] = np.array([r["nom"][0] for r in rows])
-    a["shp_p"] = np.array([r["shp"][0] for r in rows])
-    a["rpy"] = np.array([quat_to_rpy(r["q"]) for r in rows])
-    a["nom_rpy"] = np.array([quat_to_rpy(r["nom"][1]) for r in rows])
-    a["shp_rpy"] = np.array([quat_to_rpy(r["shp"][1]) for r in rows])
-    a["v_W"] = np.array([r["v_W"] for r in rows])
-    a["w_B"] = np.array([r["w_B"] for r in rows])
-    a["v_ref"] = np.array([r["shp"][2] for r in rows])
-    a["w_ref_B"] = np.array([rotate_inv(r["shp"][1], r["shp"][3]) for r in rows])
-    a["e_R"] = np.array([attitude_error(r["shp"][1], r["q"]) for r in rows])
-    a["ang_nom"] = np.array([quat_angle(r["q"], r["nom"][1]) for r in rows])
-    a["true"] = np.array([r["true"] for r in rows])
-    a["est"] = np.array([r["est"] for r in rows])
+    a["p"] = np.array([r["p"] for r in rows]).reshape(-1, 3)
+    q = np.array([r["q"] for r in rows]).reshape(-1, 4)
+    a["nom_p"] = np.array([r["nom"][0] for r in rows]).reshape(-1, 3)
+    q_nom = np.array([r["nom"][1] for r in rows]).reshape(-1, 4)
+    a["shp_p"] = np.array([r["shp"][0] for r in rows]).reshape(-1, 3)
+    q_shp = np.array([r["shp"][1] for r in rows]).reshape(-1, 4)
+    a["rpy"], a["nom_rpy"], a["shp_rpy"] = _np_rpy(q), _np_rpy(q_nom), _np_rpy(q_shp)
+    a["v_W"] = np.array([r["v_W"] for r in rows]).reshape(-1, 3)
+    a["w_B"] = np.array([r["w_B"] for r in rows]).reshape(-1, 3)
+    a["v_ref"] = np.array([r["shp"][2] for r in rows]).reshape(-1, 3)
+    a["w_ref_B"] = _np_rotate(q_shp, np.array([r["shp"][3] for r in rows]).reshape(-1, 3), inverse=True)
+    a["e_R"] = _np_attitude_error(q_shp, q)
+    a["ang_nom"] = 2 * np.arccos(np.minimum(1.0, np.abs(np.sum(q * q_nom, axis=1))))
+    a["true"] = np.array([r["true"] for r in rows]).reshape(-1, 6)
+    a["est"] = np.array([r["est"] for r in rows]).reshape(-1, 6)
     n_rot = max((len(r["cmd"]) for r in rows if r["cmd"]), default=0)
     pad = lambda v: (list(v) + [math.nan] * n_rot)[:n_rot] if v else [math.nan] * n_rot  # noqa: E731
     a["cmd"] = np.array([pad(r["cmd"]) for r in rows]).reshape(len(rows), n_rot)
@@ -613,12 +636,23 @@ def plot_wrench(run, path, title, dpi=90):
 
 def write_figures(run, out_dir, name, title, dpi=90):
     """Writes <name>.png (tracking, Fig. 5.12 style), <name>_rotors.png, <name>_wrench.png and
-    <name>.csv into out_dir; returns the manifest {figures: [...], csv: path}."""
+    <name>.csv into out_dir; returns the manifest {figures: [...], csv: path}. The CSV (a million
+    formatted numbers for a 40 s run) is written by a forked process while the figures are drawn."""
+    import multiprocessing
     os.makedirs(out_dir, exist_ok=True)
+    csv_path = os.path.join(out_dir, name + ".csv")
+    run.rows()
+    writer = None
+    if "fork" in multiprocessing.get_all_start_methods():
+        writer = multiprocessing.get_context("fork").Process(target=write_csv, args=(run, csv_path))
+        writer.start()
     figs = [plot_tracking(run, os.path.join(out_dir, name + ".png"), title + ": tracking", dpi),
             plot_rotors(run, os.path.join(out_dir, name + "_rotors.png"), title + ": rotor speeds", dpi),
             plot_wrench(run, os.path.join(out_dir, name + "_wrench.png"), title + ": external wrench", dpi)]
-    csv_path = write_csv(run, os.path.join(out_dir, name + ".csv"))
+    if writer is not None:
+        writer.join()
+    if writer is None or writer.exitcode != 0:
+        write_csv(run, csv_path)
     return dict(namespace=run.ns, figures=figs, csv=os.path.abspath(csv_path), states=len(run.rows()))
 
 

@@ -10,9 +10,10 @@ the loop, so the run goes at full lockstep speed and loses nothing. The recorder
 once the scripted person (a publisher on <ns>/push, when ~pushes is not empty) is up: the
 simulator does not step before every participant is connected, so every push is sent before the
 run starts however fast it then goes. Then it reads the bag (every topic joined to the odometry by
-its header stamp, the lockstep contract), appends the run info (URDF, pushes, stiffness) to it,
-prints the report and writes <ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends
-the launch (mark it required).
+its header stamp, the lockstep contract; the run info, URDF, pushes and stiffness, it published
+latched on <ns>/run_info and the recorder wrote to the bag too), prints the report, writes
+<ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (mark it
+required).
 
 Parameters: ~namespaces (list, e.g. [hex]), ~duration (s, sim time), ~settle_after (s: errors
 are scored from then on), ~output_dir (relative: to the directory roslaunch was started from; the
@@ -38,6 +39,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # aerial_phri_pl
 import aerial_phri_plots as plots  # noqa: E402
 
 import rospy  # noqa: E402
+import yaml  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 
 
@@ -191,7 +193,18 @@ def main():
     subs = [rospy.Subscriber(ns + "/recorder/done", String, lambda m, ns=ns: done.__setitem__(ns, m.data))
             for ns in namespaces]
     loaders = []
+    info_pubs = []
     for ns in namespaces:
+        # The run info, latched: the recorder writes it to the bag, so plot_run needs nothing else.
+        urdf_path = rospy.get_param("~urdf", rospy.get_param(ns + "/controller/urdf", ""))
+        try:
+            urdf_text = open(urdf_path).read() if urdf_path else ""
+        except OSError:
+            urdf_text = ""
+        info = dict(urdf=urdf_path, urdf_text=urdf_text, title=title, mode=mode, settle_after=settle,
+                    pushes=pushes, stiffness=stiffness)
+        info_pubs.append(rospy.Publisher(ns + "/" + plots.RUN_INFO, String, queue_size=1, latch=True))
+        info_pubs[-1].publish(String(data=yaml.safe_dump(info, sort_keys=False)))
         if pushes and not wait_for_publisher(ns + "/push", wall_timeout):
             break
         rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
@@ -211,14 +224,6 @@ def main():
               (", ".join(ns for ns in namespaces if ns not in done), run_wall))
     entries = []
     for ns in namespaces if ok else []:
-        urdf_path = rospy.get_param("~urdf", rospy.get_param(ns + "/controller/urdf", ""))
-        try:
-            urdf_text = open(urdf_path).read() if urdf_path else ""
-        except OSError:
-            urdf_text = ""
-        plots.append_run_info(done[ns], dict(vehicles={ns.strip("/"): dict(
-            urdf=urdf_path, urdf_text=urdf_text, title=title, mode=mode, settle_after=settle, pushes=pushes,
-            stiffness=stiffness)}))
         runs, _ = plots.read_bag(done[ns], [ns])
         run = runs[ns]
         summary = summarize(run, settle, pushes, title, stiffness, mode)

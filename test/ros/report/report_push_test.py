@@ -4,7 +4,7 @@
 Requirements (issue: scenario reports read their figures from the bag of the lockstep recorder;
 plot_run tested on a bag a test records, its PNGs with the expected panels):
 - the bag holds every state t_0 ... t_N exactly once (the recorder is a lockstep participant);
-- the report's figures match physics: a 1.5 N push held 4 s moves the compliant hexarotor (K 30
+- the report's figures match physics: a 1.5 N push held 8 s moves the compliant hexarotor (K 30
   N/m) by F/K = 50 mm within 5 % (mean of the push's last 0.5 s; admittance_hexarotor.test's
   margin), the shaped reference within 5 % too, and the observer's estimate is within 10 % of
   the true force (hexarotor_observer.test's margin);
