@@ -8,6 +8,7 @@ bash scripts/install_deps.sh
 bash scripts/build.sh
 set +u; source install/setup.bash; set -u
 mkdir -p output
+job_start=$(date +%s)
 echo "[aerial_phri] vehicle descriptions (aerial_phri_info):"
 for v in urdf/*.urdf; do
   name=$(basename "$v" .urdf)
@@ -44,4 +45,6 @@ else
       compliant:="$compliant" "${estimate_args[@]}"
   done
 fi
-echo "[aerial_phri] outputs in $(pwd)/output"
+# Each run is recorded by the C++ lockstep_recorder at full lockstep speed; the report reads the
+# bag and writes the plots (scripts/plot_run draws any bag again).
+echo "[aerial_phri] main job took $(( $(date +%s) - job_start )) s wall after the build; outputs in $(pwd)/output"
