@@ -27,6 +27,9 @@
     <class name="aerial_phri/admittance" type="aerial_phri::AdmittanceNodelet" base_class_type="nodelet::Nodelet">
       <description>Admittance reference shaper: reference/nominal + wrench/estimate -> reference, lockstep participant.</description>
     </class>
+    <class name="aerial_phri/virtual_environment" type="aerial_phri::VirtualEnvironmentNodelet" base_class_type="nodelet::Nodelet">
+      <description>Flying haptic interface: handle pose (odometry) -> haptic/wrench_desired (walls, 6-DoF spring, viscous field), lockstep participant.</description>
+    </class>
   </library>
   <library path="lib/libaerial_phri_bridge_nodelets">
     <class name="aerial_phri/mavlink_bridge" type="aerial_phri::MavlinkBridgeNodelet" base_class_type="nodelet::Nodelet">

@@ -20,7 +20,8 @@ set(AERIAL_PHRI_HAVE_LAWS FALSE)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/control/controller_factory.cpp)
   set(AERIAL_PHRI_HAVE_LAWS TRUE)
   list(APPEND CONTROL_NODE_SOURCES src/nodes/multirotor_controller.cpp
-       src/nodes/multirotor_controller_setup.cpp src/nodes/multirotor_controller_lifecycle.cpp)
+       src/nodes/multirotor_controller_setup.cpp src/nodes/multirotor_controller_lifecycle.cpp
+       src/nodes/multirotor_controller_haptic.cpp)
   list(APPEND CONTROL_NODELET_SOURCES src/nodes/multirotor_controller_nodelet.cpp)
 endif()
 add_library(aerial_phri_control_nodes ${CONTROL_NODE_SOURCES})

@@ -156,7 +156,8 @@ void MultirotorController::resetAfterTimeJump(const ros::Time& from, const ros::
   have_state_ = have_odometry_ = have_imu_ = false;
   references_.clear();
   estimates_.clear();
-  for (Input* in : {&reference_in_, &estimate_in_}) {
+  haptic_wrenches_.clear();
+  for (Input* in : {&reference_in_, &estimate_in_, &haptic_in_}) {
     in->have = false;
     in->late = false;
   }
@@ -179,11 +180,12 @@ bool MultirotorController::mustWaitFor(const Input& in, const ros::Time& stamp) 
 }
 
 bool MultirotorController::mustWait(const ros::Time& stamp) const {
-  return mustWaitFor(reference_in_, stamp) || mustWaitFor(estimate_in_, stamp);
+  return mustWaitFor(reference_in_, stamp) || mustWaitFor(estimate_in_, stamp) ||
+         mustWaitFor(haptic_in_, stamp);
 }
 
 void MultirotorController::markMissingLate(const char* why) {
-  for (Input* in : {&reference_in_, &estimate_in_}) {
+  for (Input* in : {&reference_in_, &estimate_in_, &haptic_in_}) {
     if (!mustWaitFor(*in, pending_stamp_)) continue;
     in->late = true;
     AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
@@ -555,9 +557,10 @@ void MultirotorController::step(const ros::Time& stamp, const ControlState& x) {
     answer(stamp, Eigen::VectorXd::Zero(model_.n()));
     return;
   }
-  const TrajectoryPoint point = (mode_ == Mode::kLanding || mode_ == Mode::kFailsafe)
-                                    ? descentReference(stamp)
-                                    : referenceFor(stamp, x);
+  TrajectoryPoint point = (mode_ == Mode::kLanding || mode_ == Mode::kFailsafe)
+                              ? descentReference(stamp)
+                              : referenceFor(stamp, x);
+  if (params_.haptic) applyHaptic(stamp, x, &point);
   applyDisturbanceFeedback(stamp, x, dt);
   // Integrators hold their values while descending (on the ground they would only wind up).
   law_->setIntegrationEnabled(mode_ == Mode::kArmed);

@@ -52,6 +52,7 @@
 #include "aerial_phri/control/allocator.h"
 #include "aerial_phri/control/reference_limits.h"
 #include "aerial_phri/control/wrench_controller.h"
+#include "aerial_phri/interaction/haptic_renderer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 #include "multirotor_controller_params.h"
 
@@ -90,6 +91,12 @@ class MultirotorController {
   void onImu(const ros::MessageEvent<sensor_msgs::Imu const>& event);
   void onReference(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg);
   void onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg);
+  // Haptic mode (multirotor_controller_haptic.cpp).
+  void setupHaptic(ros::NodeHandle& pnh);
+  void onHapticWrench(const geometry_msgs::WrenchStampedConstPtr& msg);
+  /// In haptic mode from ~haptic_start: loosens `point` to the measured pose and sets the law's
+  /// compensation to render the haptic/wrench_desired stamped before `stamp` (zero if stale/bad).
+  void applyHaptic(const ros::Time& stamp, const ControlState& x, TrajectoryPoint* point);
   void onWatchdog(const ros::TimerEvent& event);
   bool onTakeoff(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool onLand(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -135,6 +142,18 @@ class MultirotorController {
   std::unique_ptr<Allocator> allocator_;
   std::unique_ptr<ReferenceLimits> limits_;
   ros::Subscriber odometry_sub_, imu_sub_, reference_sub_, estimate_sub_;
+  // Haptic mode: the renderer, its input buffer (wrench on the hand; world or body frame).
+  struct HapticWrench {
+    ros::Time stamp;
+    bool world = true;  // false: body frame
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  };
+  std::unique_ptr<HapticRenderer> haptic_;
+  ros::Subscriber haptic_sub_;
+  ros::Publisher haptic_mask_pub_;
+  std::deque<HapticWrench> haptic_wrenches_;  // newest last
+  Input haptic_in_;
+  bool haptic_engaged_ = false, haptic_stale_ = false;
   ros::Publisher command_pub_, status_pub_, attitude_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer watchdog_;

@@ -73,6 +73,18 @@ struct MultirotorControllerParams {
   double estimate_max_torque = 0.0;
   /// ~publish_attitude_thrust: publish command/attitude_thrust beside every motor command.
   bool publish_attitude_thrust = true;
+  /// ~haptic: haptic mode (docs/haptics.md, multirotor_controller_haptic.cpp): from ~haptic_start
+  /// on, render haptic/wrench_desired on the hand (stamped t_{k-1} for state t_k) and hold the
+  /// pose loosely (the hand constrains the vehicle). Excludes ~disturbance_feedback.
+  bool haptic = false;
+  /// ~haptic_start: sim time (s, [0, 1e6]) from which the haptic mode renders; before it the
+  /// controller flies its reference (take-off, hover where the hand grabs the handle).
+  double haptic_start = 0.0;
+  /// ~haptic_timeout: a haptic/wrench_desired older than this is stale: zero, s, (0, 10].
+  double haptic_timeout = 0.05;
+  /// ~haptic_lockstep: the virtual environment is a lockstep participant: wait for its answer to
+  /// t_{k-1} (never forever, as for the estimate).
+  bool haptic_lockstep = true;
 
   /// Empty if valid, else "`~name` must be in [a, b], got x".
   std::string validate() const {
@@ -107,8 +119,13 @@ struct MultirotorControllerParams {
           range("disturbance_feedback_cutoff", disturbance_feedback_cutoff, 0.0, 1000.0, false),
           range("estimate_timeout", estimate_timeout, 0.0, 10.0, true),
           range("estimate_max_force", estimate_max_force, 0.0, 1e4, false),
-          range("estimate_max_torque", estimate_max_torque, 0.0, 1e4, false)})
+          range("estimate_max_torque", estimate_max_torque, 0.0, 1e4, false),
+          range("haptic_start", haptic_start, 0.0, 1e6, false),
+          range("haptic_timeout", haptic_timeout, 0.0, 10.0, true)})
       if (!e.empty()) return e;
+    if (haptic && disturbance_feedback)
+      return "`~haptic` and `~disturbance_feedback` cannot both be true (the observer would see the "
+             "hand's reaction and cancel the rendered wrench twice)";
     return "";
   }
 };

@@ -72,6 +72,10 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   pnh.param("estimate_max_torque", params_.estimate_max_torque, params_.estimate_max_torque);
   pnh.param("publish_attitude_thrust", params_.publish_attitude_thrust,
             params_.publish_attitude_thrust);
+  pnh.param("haptic", params_.haptic, params_.haptic);
+  pnh.param("haptic_start", params_.haptic_start, params_.haptic_start);
+  pnh.param("haptic_timeout", params_.haptic_timeout, params_.haptic_timeout);
+  pnh.param("haptic_lockstep", params_.haptic_lockstep, params_.haptic_lockstep);
   std::string error = params_.validate();
   if (!error.empty()) throw std::runtime_error(error);
   if (!params_.state_source.empty() && params_.state_source[0] != '/')
@@ -152,6 +156,7 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
                                   this, hints);
   imu_sub_ = nh_.subscribe(topics::kImu, 10, &MultirotorController::onImu, this, hints);
   odometry_sub_ = nh_.subscribe(topics::kOdometry, 10, &MultirotorController::onOdometry, this, hints);
+  if (params_.haptic) setupHaptic(pnh);
   takeoff_srv_ = nh_.advertiseService(topics::kTakeoff, &MultirotorController::onTakeoff, this);
   land_srv_ = nh_.advertiseService(topics::kLand, &MultirotorController::onLand, this);
   watchdog_ = nh_.createTimer(ros::Duration(1.0 / kWatchdogRate), &MultirotorController::onWatchdog, this);

@@ -22,6 +22,7 @@ constexpr const char* kWrenchBias = "wrench/bias";             // WrenchStamped,
 constexpr const char* kTare = "tare";                          // std_srvs/Trigger (observer)
 constexpr const char* kAttitudeThrust = "command/attitude_thrust";  // aerial_phri/AttitudeThrust, out
 constexpr const char* kHapticWrenchDesired = "haptic/wrench_desired";  // WrenchStamped, on the hand
+constexpr const char* kHapticRenderedMask = "haptic/rendered_mask";    // std_msgs/String (YAML), latched
 
 }  // namespace topics
 }  // namespace aerial_phri

@@ -1,0 +1,183 @@
+// multirotor_controller: the haptic mode (docs/haptics.md). The vehicle is held by a hand at its
+// handle; a virtual environment asks, on haptic/wrench_desired, for the wrench the vehicle shall
+// exert ON THE HAND at the handle point. From ~haptic_start on, for state t_k the controller:
+//  - holds the pose loosely: the reference becomes the measured position at rest (and, fully
+//    actuated, the measured attitude; a quadrotor keeps its measured heading), so the law only
+//    damps velocity and body rate and its position/attitude stiffness adds nothing the hand would
+//    feel -- the hand (and the virtual environment's springs) position the vehicle, as in seed
+//    001's pseudostatics where the hand constrains the vehicle;
+//  - renders the haptic/wrench_desired stamped t_{k-1} through HapticRenderer (seed 001
+//    pseudostatics, docs/conventions.md's corrected signs): the rotors add F and tau = M + P x F,
+//    fed to the law as a compensation wrench (the law's own weight model carries the vehicle);
+//    a quadrotor renders only the components of renderedMask() (published, latched, on
+//    haptic/rendered_mask, and named in a warning at start-up).
+// A stale (> ~haptic_timeout), non-finite, absurd (> ~haptic/max_force, max_torque) or
+// foreign-frame wrench renders zero with a throttled warning naming the field.
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <std_msgs/String.h>
+
+#include "aerial_phri/common/so3.h"
+#include "log_throttle.h"
+#include "multirotor_controller.h"
+#include "multirotor_controller_topics.h"
+
+namespace aerial_phri {
+
+namespace {
+constexpr size_t kHapticDepth = 8;  // periods kept to pick "stamped before t_k"
+}  // namespace
+
+void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
+  HapticRendererParams hp;
+  hp.fully_actuated = !law_->isUnderactuated();
+  std::vector<double> point;
+  if (pnh.getParam("haptic/handle_point", point)) {
+    if (point.size() != 3)
+      throw std::runtime_error("`" + pnh.resolveName("haptic/handle_point") +
+                               "` must be a list of 3 numbers (m, body frame, from the CoM)");
+    hp.handle_point_B = Eigen::Vector3d(point[0], point[1], point[2]);
+  }
+  std::string lateral = "force";
+  pnh.param<std::string>("haptic/quad_lateral", lateral, lateral);
+  if (!hp.setQuadLateral(lateral))
+    throw std::runtime_error("`" + pnh.resolveName("haptic/quad_lateral") + "` must be force or moment, got '" +
+                             lateral + "'");
+  pnh.param("haptic/max_force", hp.max_force, hp.max_force);
+  pnh.param("haptic/max_torque", hp.max_torque, hp.max_torque);
+  const std::string e = hp.validate();
+  if (!e.empty()) throw std::runtime_error("`" + pnh.resolveName("") + "/" + e.substr(1));
+  haptic_.reset(new HapticRenderer(hp));
+
+  haptic_in_.name = topics::kHapticWrenchDesired;
+  haptic_in_.lockstep = params_.haptic_lockstep;
+  haptic_in_.timeout = params_.haptic_timeout;
+  haptic_sub_ = nh_.subscribe(topics::kHapticWrenchDesired, 10, &MultirotorController::onHapticWrench, this,
+                              ros::TransportHints().tcpNoDelay());
+
+  // Which components the hand will feel, latched (YAML: f_x: true, ...).
+  haptic_mask_pub_ = nh_.advertise<std_msgs::String>(topics::kHapticRenderedMask, 1, true);
+  std_msgs::String mask;
+  std::ostringstream os;
+  for (int i = 0; i < 6; ++i)
+    os << (i ? ", " : "{") << HapticRenderer::kComponentNames[i] << ": "
+       << (haptic_->renderedMask()[i] ? "true" : "false");
+  os << "}";
+  mask.data = os.str();
+  haptic_mask_pub_.publish(mask);
+  ROS_INFO("multirotor_controller: haptic mode from t = %.3f s: renders %s on the hand at handle point (%.3f, "
+           "%.3f, %.3f) m (body), %s", params_.haptic_start, haptic_sub_.getTopic().c_str(),
+           hp.handle_point_B.x(), hp.handle_point_B.y(), hp.handle_point_B.z(), mask.data.c_str());
+  if (!haptic_->unrenderedNames().empty())
+    ROS_WARN("multirotor_controller: haptic: %s is underactuated (thrust along body z only): %s of %s are NOT "
+             "rendered (`%s` = %s; seed 001 pseudostatics: f_x OR m_y, f_y OR m_x)", law_->name().c_str(),
+             haptic_->unrenderedNames().c_str(), haptic_sub_.getTopic().c_str(),
+             pnh.resolveName("haptic/quad_lateral").c_str(), lateral.c_str());
+}
+
+void MultirotorController::onHapticWrench(const geometry_msgs::WrenchStampedConstPtr& msg) {
+  HapticWrench w;
+  w.stamp = msg->header.stamp;
+  w.force = Eigen::Vector3d(msg->wrench.force.x, msg->wrench.force.y, msg->wrench.force.z);
+  w.torque = Eigen::Vector3d(msg->wrench.torque.x, msg->wrench.torque.y, msg->wrench.torque.z);
+  const std::string& frame = msg->header.frame_id;
+  std::string why;
+  if (frame == params_.world_frame) w.world = true;
+  else if (frame == base_frame_ || frame == "base_link") w.world = false;
+  else why = "header.frame_id '" + frame + "' is neither " + params_.world_frame + " nor " + base_frame_;
+  if (!why.empty()) {
+    // It still answers its stamp (a lockstep state may wait for it), with zero.
+    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                              "multirotor_controller: haptic/wrench_desired rejected: %s; rendering zero", why.c_str());
+    w.force.setZero();
+    w.torque.setZero();
+  }
+  // Non-finite and absurd values are the renderer's to reject (named) when the wrench is used.
+  if (!clockReached(w.stamp)) {
+    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                              "multirotor_controller: haptic/wrench_desired stamped %.6f s is ahead of the clock "
+                              "(%.6f s): ignored", w.stamp.toSec(), ros::Time::now().toSec());
+    return;
+  }
+  if (!haptic_wrenches_.empty() && w.stamp < haptic_wrenches_.back().stamp) {
+    if ((haptic_wrenches_.back().stamp - w.stamp).toSec() > params_.time_jump_tolerance &&
+        clockWentBackFrom(haptic_wrenches_.back().stamp)) {
+      haptic_wrenches_.clear();
+    } else {
+      return;
+    }
+  }
+  if (!haptic_wrenches_.empty() && w.stamp == haptic_wrenches_.back().stamp) haptic_wrenches_.pop_back();
+  haptic_wrenches_.push_back(w);
+  while (haptic_wrenches_.size() > kHapticDepth) haptic_wrenches_.pop_front();
+  haptic_in_.have = true;
+  haptic_in_.newest = w.stamp;
+  if (haptic_in_.late && (!have_answer_ || w.stamp >= answered_stamp_)) haptic_in_.late = false;
+  tryPending();
+}
+
+void MultirotorController::applyHaptic(const ros::Time& stamp, const ControlState& x, TrajectoryPoint* point) {
+  const bool active = mode_ == Mode::kArmed && stamp.toSec() >= params_.haptic_start;
+  if (!active) {
+    if (haptic_engaged_) ROS_INFO("multirotor_controller: haptic rendering off at t = %.3f s", stamp.toSec());
+    haptic_engaged_ = false;
+    law_->setWrenchCompensation(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    return;
+  }
+  if (!haptic_engaged_)
+    ROS_INFO("multirotor_controller: haptic rendering on at t = %.3f s: holding the pose loosely at (%.3f, %.3f, "
+             "%.3f) m", stamp.toSec(), x.p_W.x(), x.p_W.y(), x.p_W.z());
+  haptic_engaged_ = true;
+  // Loose hold: the hand positions the vehicle; the law only damps (zero pose error).
+  point->p_W = x.p_W;
+  point->v_W.setZero();
+  point->a_W.setZero();
+  point->jerk_W.setZero();
+  point->snap_W.setZero();
+  point->omega_W.setZero();
+  point->omega_dot_W.setZero();
+  point->R_W_B = haptic_->params().fully_actuated ? x.R_W_B
+                                                   : rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(x.R_W_B)(2));
+
+  const HapticWrench* w = nullptr;
+  for (auto it = haptic_wrenches_.rbegin(); it != haptic_wrenches_.rend(); ++it) {
+    if (it->stamp < stamp) {  // t_{k-1}: the newest stamped strictly before t_k
+      w = &*it;
+      break;
+    }
+  }
+  Eigen::Vector3d force_B = Eigen::Vector3d::Zero(), torque_B = Eigen::Vector3d::Zero();
+  if (w && (stamp - w->stamp).toSec() <= params_.haptic_timeout) {
+    if (haptic_stale_) ROS_INFO("multirotor_controller: haptic/wrench_desired fresh again at t = %.3f s", stamp.toSec());
+    haptic_stale_ = false;
+    const Eigen::Matrix3d R_B_W = x.R_W_B.transpose();
+    haptic_->setDesiredWrench(w->world ? Eigen::Vector3d(R_B_W * w->force) : w->force,
+                              w->world ? Eigen::Vector3d(R_B_W * w->torque) : w->torque);
+    if (haptic_->update()) {
+      force_B = haptic_->rotorForce_B();
+      torque_B = haptic_->rotorTorque_B();
+      if (haptic_->droppedComponents())
+        AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                                  "multirotor_controller: haptic/wrench_desired asks for %s, which %s cannot "
+                                  "render: not rendered", haptic_->unrenderedNames().c_str(), law_->name().c_str());
+    } else {
+      AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                                "multirotor_controller: haptic/wrench_desired rejected: %s; rendering zero",
+                                haptic_->rejectReason().c_str());
+    }
+  } else {
+    if (!haptic_stale_)
+      ROS_WARN("multirotor_controller: haptic/wrench_desired stale at t = %.3f s (none newer than ~haptic_timeout "
+               "%.3f s): rendering zero", stamp.toSec(), params_.haptic_timeout);
+    haptic_stale_ = true;
+    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                              "multirotor_controller: haptic/wrench_desired stale: rendering zero");
+  }
+  // The compensation is a wrench acting on the vehicle that the law cancels: minus what the
+  // rotors must add (force in world, torque in body).
+  law_->setWrenchCompensation(-(x.R_W_B * force_B), -torque_B);
+}
+
+}  // namespace aerial_phri
