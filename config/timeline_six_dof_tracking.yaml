@@ -1,6 +1,8 @@
 # 6-DoF trajectory tracking (Rajappa (thesis) §5.7.2), tilted-propeller hexarotor.
-# Units and frames as timeline_hover_and_reorient.yaml. Moves respect the hexarotor's lateral
-# envelope (about 0.23 g at hover, docs/conventions.md): the 2 m move over 5 s peaks at 0.46 m/s^2.
+# Units and frames as timeline_hover_and_reorient.yaml. The timeline as in the thesis; the moves
+# made while tilted (20 s, 30 s) and the attitude steps ask for more than the hexarotor's rotor
+# envelope gives at those attitudes, so the trajectory node stretches them to 80 % of it at load
+# and logs each stretch (docs/timelines.md).
 name: six_dof_tracking
 vehicle: hexarotor_tilted
 end_time: 55.0

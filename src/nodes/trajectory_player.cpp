@@ -6,7 +6,10 @@
 #include <std_srvs/Trigger.h>
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
+#include "aerial_phri/model/wrench_envelope.h"
 #include "aerial_phri/ros/reference_conversions.h"
+#include "aerial_phri/ros/vehicle_model_param.h"
+#include "aerial_phri/trajectory/envelope_stretcher.h"
 #include "log_throttle.h"
 #include "multirotor_controller_clock.h"
 #include "multirotor_controller_topics.h"
@@ -42,6 +45,7 @@ TrajectoryPlayer::TrajectoryPlayer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   range("max_state_step", max_state_step_, 0.0, 1.0, true);
   range("time_jump_tolerance", time_jump_tolerance_, 0.0, 100.0, true);
   if (!state_source_.empty() && state_source_[0] != '/') state_source_ = "/" + state_source_;
+  fitToEnvelope(nh_, pnh);
   reference_pub_ =
       nh_.advertise<trajectory_msgs::MultiDOFJointTrajectory>(topics::kReferenceNominal, 10);
   takeoff_client_ = nh_.serviceClient<std_srvs::Trigger>(topics::kTakeoff);
@@ -54,6 +58,58 @@ TrajectoryPlayer::TrajectoryPlayer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
              pnh.resolveName("state_source").c_str());
   ROS_INFO("trajectory: playing `%s` (%s, %.1f s, %zu events)", timeline_.name.c_str(),
            path.c_str(), timeline_.end_time, timeline_.events.size());
+}
+
+void TrajectoryPlayer::fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  EnvelopeStretchParams params;
+  pnh.param("envelope_share", params.share, params.share);
+  pnh.param("envelope_stretch", params.stretch, params.stretch);
+  pnh.param("envelope_max_stretch", params.max_stretch, params.max_stretch);
+  const std::string invalid = params.validate();
+  if (!invalid.empty())  // "`envelope_share` must be ..." -> the full parameter name
+    throw std::runtime_error("parameter `" + pnh.resolveName(invalid.substr(1, invalid.find('`', 1) - 1)) +
+                             "`" + invalid.substr(invalid.find('`', 1) + 1));
+  std::string urdf, found;
+  pnh.getParam("urdf", urdf);
+  if (urdf.empty() && !nh.searchParam("robot_description", found)) {
+    ROS_INFO("trajectory: no `%s` and no robot_description: the timeline is not checked against "
+             "the rotor envelope", pnh.resolveName("urdf").c_str());
+    return;
+  }
+  const VehicleParams vehicle = ros_conv::loadVehicleModelParam(nh, pnh);
+  const WrenchEnvelope envelope(vehicle);
+  if (!envelope.fullyActuated()) {
+    ROS_INFO("trajectory: `%s` is not fully actuated (its law tilts to move and does not follow "
+             "the reference attitude): the timeline is not checked against the rotor envelope",
+             vehicle.name.c_str());
+    return;
+  }
+  std::vector<SegmentStretch> report;
+  try {
+    timeline_ = EnvelopeStretcher(envelope, params).fit(timeline_, &report);
+  } catch (const TimelineError& e) {
+    throw std::runtime_error("parameter `" + pnh.resolveName("timeline") + "`: " + e.what());
+  }
+  std::vector<std::string> lines;
+  int stretched = 0, over = 0;
+  for (const SegmentStretch& s : report) {
+    const std::string line = s.describe(params.share);
+    if (s.stretched) {
+      ++stretched;
+      lines.push_back(line);
+      ROS_WARN("trajectory: envelope stretch: %s", line.c_str());
+    } else if (s.peak > params.share) {
+      ++over;
+      lines.push_back(line);
+      ROS_WARN("trajectory: envelope exceeded, not stretched (~envelope_stretch or the timeline's envelope_stretch is false): %s", line.c_str());
+    } else {
+      ROS_DEBUG("trajectory: envelope: %s", line.c_str());
+    }
+  }
+  pnh.setParam("envelope/stretches", lines);
+  ROS_INFO("trajectory: %zu segments checked against `%s`'s rotor envelope (share %.2f): %d "
+           "stretched, %d over the share; end_time %.3f s", report.size(), vehicle.name.c_str(),
+           params.share, stretched, over, timeline_.end_time);
 }
 
 void TrajectoryPlayer::callTrigger(ros::ServiceClient& client, const char* what) {

@@ -18,7 +18,17 @@
  * the last one while the clock went back too (a restarted simulator or bag) restarts the
  * timeline from that state; other older states are ignored.
  *
+ * Envelope (trajectory/envelope_stretcher.h): with a vehicle description (~urdf, else
+ * robot_description, ros/vehicle_model_param.h) of a fully-actuated vehicle, every segment is
+ * checked at load against the rotor-limit wrench envelope at its reference attitude and a segment
+ * whose peak demand exceeds ~envelope_share is stretched (logged: segment, nominal and new
+ * duration; the lines are also left in ~envelope/stretches, a list of strings); a reference the
+ * vehicle can never fly stops the node with the event named. No description, or a quadrotor
+ * (whose law tilts instead of following the attitude): not checked, said once at start.
+ *
  * Parameters: ~timeline (string, path of the YAML file, required), ~frame_id (default world),
+ * ~urdf (string, optional), ~envelope_share ((0, 1], default 0.8), ~envelope_stretch (bool,
+ * default true; false: check and warn only), ~envelope_max_stretch (> 1, default 10),
  * ~state_source (string, default empty: any publisher), ~future_stamp_tolerance (s, [0, 1],
  * default 0), ~clock_wait (s wall, [0, 5], default 0.5), ~future_clock_wait (s wall, [0, 1],
  * default 0.02), ~max_state_step (s, (0, 1], default 0.005), ~time_jump_tolerance (s, (0, 100],
@@ -44,6 +54,8 @@ class TrajectoryPlayer {
  private:
   void onOdometry(const ros::MessageEvent<nav_msgs::Odometry const>& event);
   void callTrigger(ros::ServiceClient& client, const char* what);
+  /// The envelope check at load (see the file comment); throws std::runtime_error.
+  void fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh);
 
   ros::NodeHandle nh_;
   ros::Subscriber odometry_sub_;

@@ -8,6 +8,7 @@
 
 #include "aerial_phri/model/controllability.h"
 #include "aerial_phri/model/urdf_loader.h"
+#include "aerial_phri/model/wrench_envelope.h"
 
 namespace {
 
@@ -72,6 +73,21 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 6; ++k) {
       y << "  " << kWrenchAxisNames[k] << ": {min: " << num(env[k].min) << ", max: " << num(env[k].max)
         << "}\n";
+    }
+    // The same envelope the trajectory node checks timelines against (model/wrench_envelope.h):
+    // the acceleration the rotors can add to a level hover along each world axis.
+    const WrenchEnvelope envelope(p);
+    if (envelope.fullyActuated()) {
+      y << "# largest acceleration along each world axis from a level hover (m/s^2), the\n"
+           "# envelope the trajectory node fits timelines to (docs/timelines.md)\n";
+      y << "max_acceleration_at_hover:\n";
+      const char* names[3] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+        y << "  " << names[k] << ": {min: "
+          << num(-envelope.maxAcceleration(Eigen::Matrix3d::Identity(), -e)) << ", max: "
+          << num(envelope.maxAcceleration(Eigen::Matrix3d::Identity(), e)) << "}\n";
+      }
     }
     std::cout << y.str();
     return 0;

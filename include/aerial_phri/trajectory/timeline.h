@@ -11,6 +11,7 @@
  *   vehicle: hexarotor_tilted          # informative: the vehicle the timeline is written for
  *   end_time: 80.0                     # s, > every event's end
  *   attitude_step_duration: 0.3        # s, (0, 0.3]: smoothing of an attitude step
+ *   envelope_stretch: true             # optional: false = keep durations beyond the envelope
  *   start: {position: [0, 0, 0], rpy: [0, 0, 0], from_odometry: true}
  *   events:
  *     - {t: 0.5, action: takeoff}                        # calls the controller's takeoff service
@@ -20,6 +21,7 @@
  *     - {t: 35.0, position: [0.5, 0.5, 1]}               # duration 0: an unsmoothed step
  *     - {t: 50.0, action: land}                          # calls the controller's land service
  * @endcode
+ * Any event may carry `name: <label>`, used in messages (envelope stretches, refusals).
  * A position event with duration 0 is a step (no feedforward); an attitude event with duration 0
  * is smoothed over attitude_step_duration. Segments of one kind (position, attitude) must not
  * overlap, so each starts at rest.
@@ -50,6 +52,7 @@ struct TimelineEvent {
   bool has_attitude = false;
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< rad, Z-Y-X (roll, pitch, yaw) of R_W_B
   TimelineAction action = TimelineAction::kNone;
+  std::string name;  ///< optional label (`name:` key), used in messages about this event
 };
 
 struct Timeline {
@@ -62,6 +65,10 @@ struct Timeline {
   /// True: the player replaces start_position_W (not the attitude) by the first measured
   /// position, so a take-off starts where the vehicle actually rests.
   bool start_from_odometry = true;
+  /// `envelope_stretch` key: false keeps the timeline's durations even where they exceed the
+  /// rotor envelope (the trajectory node then only warns; trajectory/envelope_stretcher.h), for
+  /// timelines whose timing is itself the requirement (issue 4's 0.3 s attitude steps).
+  bool envelope_stretch = true;
   std::vector<TimelineEvent> events;  ///< non-decreasing t
 
   /// Attitude steps are smoothed over at most this long (issue 4), s.

@@ -124,7 +124,7 @@ Timeline parseTimelineYaml(const std::string& yaml_text) {
   }
   if (!root.IsMap()) throw TimelineError("timeline must be a YAML map");
   rejectUnknownKeys(root, {"name", "vehicle", "end_time", "attitude_step_duration", "start",
-                           "events"}, "");
+                           "events", "envelope_stretch"}, "");
   Timeline tl;
   if (root["name"]) tl.name = root["name"].as<std::string>();
   if (root["vehicle"]) tl.vehicle = root["vehicle"].as<std::string>();
@@ -132,6 +132,13 @@ Timeline parseTimelineYaml(const std::string& yaml_text) {
   tl.end_time = readDouble(root["end_time"], "end_time");
   if (root["attitude_step_duration"])
     tl.attitude_step_duration = readDouble(root["attitude_step_duration"], "attitude_step_duration");
+  if (root["envelope_stretch"]) {
+    try {
+      tl.envelope_stretch = root["envelope_stretch"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw TimelineError("`envelope_stretch` must be true or false");
+    }
+  }
   if (const YAML::Node start = root["start"]) {
     if (!start.IsMap()) throw TimelineError("`start` must be a map");
     rejectUnknownKeys(start, {"position", "rpy", "from_odometry"}, "start.");
@@ -151,10 +158,11 @@ Timeline parseTimelineYaml(const std::string& yaml_text) {
     const YAML::Node ev = events[i];
     const std::string where = "events[" + std::to_string(i) + "].";
     if (!ev.IsMap()) throw TimelineError("`events[" + std::to_string(i) + "]` must be a map");
-    rejectUnknownKeys(ev, {"t", "duration", "position", "rpy", "action"}, where);
+    rejectUnknownKeys(ev, {"t", "duration", "position", "rpy", "action", "name"}, where);
     TimelineEvent e;
     if (!ev["t"]) throw TimelineError("`" + where + "t` is missing");
     e.t = readDouble(ev["t"], where + "t");
+    if (ev["name"]) e.name = ev["name"].as<std::string>();
     if (ev["duration"]) e.duration = readDouble(ev["duration"], where + "duration");
     if (ev["position"]) {
       e.has_position = true;
