@@ -10,3 +10,15 @@ if(ROS_COMMON_SOURCES)
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endif()
+
+# The inline lockstep executor's registry (src/nodes/inline_executor.*, docs/executor.md): one
+# shared library, so every nodelet library of a manager process sees the same registry.
+add_library(aerial_phri_inline_executor SHARED src/nodes/inline_executor.cpp)
+target_include_directories(aerial_phri_inline_executor PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(aerial_phri_inline_executor PUBLIC ${catkin_LIBRARIES})
+install(TARGETS aerial_phri_inline_executor
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(TARGET aerial_phri_ros)
+  target_link_libraries(aerial_phri_ros PUBLIC aerial_phri_inline_executor)
+endif()

@@ -2,7 +2,7 @@
 # class aerial_phri::LockstepRecorderNodelet), rosbag C++ API from Debian (librosbag-dev), and its
 # rostests (test/ros/recorder/*.test).
 add_library(aerial_phri_recorder_nodes src/nodes/lockstep_recorder.cpp)
-target_link_libraries(aerial_phri_recorder_nodes PUBLIC ${catkin_LIBRARIES})
+target_link_libraries(aerial_phri_recorder_nodes PUBLIC aerial_phri_inline_executor ${catkin_LIBRARIES})
 set_target_properties(aerial_phri_recorder_nodes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(lockstep_recorder_node src/nodes/lockstep_recorder_node.cpp)

@@ -30,6 +30,8 @@
   <!-- false: paced to the wall clock (rviz, interactive pushes, slow recorders) -->
   <arg name="lockstep" default="true"/>
   <arg name="manager" default="flight_manager"/>
+  <!-- docs/executor.md: inline = the simulator's thread runs the manager's participants; empty = inline in lockstep, threads in real time -->
+  <arg name="executor" default="" doc="inline | threads (empty: inline in lockstep, threads in real time)"/>
   <!-- Benchmarks (bench/interaction_loop_benchmark.py): the simulator stops stepping after
        stop_after s of sim time (0: never) and writes real-time factor and answer latency to
        stats_file. -->
@@ -69,6 +71,7 @@
         output="screen" required="true">
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="executor" type="str" value="$(arg executor)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <param name="stop_after" value="$(arg stop_after)"/>
     <param name="stats_file" value="$(arg stats_file)"/>

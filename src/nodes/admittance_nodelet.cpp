@@ -5,6 +5,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "inline_executor.h"
+
 #include "admittance_shaper.h"
 
 namespace aerial_phri {
@@ -13,12 +15,16 @@ class AdmittanceNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      shaper_.reset(new AdmittanceShaper(getNodeHandle(), getPrivateNodeHandle()));
+      ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
+      // All its callbacks on one queue: the inline simulator's thread runs them, else a thread of its own.
+      inline_ = InlineExecutor::join(getName(), &nh, &pnh);
+      shaper_.reset(new AdmittanceShaper(nh, pnh));
     } catch (const std::exception& e) {
       NODELET_FATAL("admittance: %s", e.what());
       throw;
     }
   }
+  std::unique_ptr<InlineExecutor::Membership> inline_;  // outlives shaper_ (its subscriptions)
   std::unique_ptr<AdmittanceShaper> shaper_;
 };
 

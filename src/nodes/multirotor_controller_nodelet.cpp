@@ -4,6 +4,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "inline_executor.h"
+
 #include "multirotor_controller.h"
 
 namespace aerial_phri {
@@ -12,12 +14,16 @@ class MultirotorControllerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      controller_.reset(new MultirotorController(getNodeHandle(), getPrivateNodeHandle()));
+      ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
+      // All its callbacks on one queue: the inline simulator's thread runs them, else a thread of its own.
+      inline_ = InlineExecutor::join(getName(), &nh, &pnh);
+      controller_.reset(new MultirotorController(nh, pnh));
     } catch (const std::exception& e) {
       NODELET_FATAL("multirotor_controller refuses to start: %s", e.what());
       throw;
     }
   }
+  std::unique_ptr<InlineExecutor::Membership> inline_;  // outlives controller_ (its subscriptions)
   std::unique_ptr<MultirotorController> controller_;
 };
 

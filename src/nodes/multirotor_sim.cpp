@@ -5,13 +5,21 @@
 
 #include <algorithm>
 #include <string>
+#include <thread>
 
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
 
+#include "inline_executor.h"
 #include "log_throttle.h"
 
 namespace aerial_phri {
+
+namespace {
+// Inline: the longest the loop blocks on its own queue before it looks at the participant
+// nodelets' queues again (they get messages from other processes, service calls, timers).
+const ros::WallDuration kInlinePoll(0.0005);
+}  // namespace
 
 MultirotorSim::MultirotorSim(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   nh_.setCallbackQueue(&queue_);
@@ -96,6 +104,35 @@ void MultirotorSim::setupIo() {
   publishRejected();
 }
 
+void MultirotorSim::serviceFor(ros::WallDuration max_wait) {
+  if (!inline_claimed_) {
+    queue_.callAvailable(max_wait);
+    return;
+  }
+  InlineExecutor& ex = InlineExecutor::instance();
+  if (lockstep_ && barrier_.stamp() >= 0) syncClock(barrier_.stamp());
+  int ran = ex.serviceAvailable();
+  if (!queue_.isEmpty()) {
+    queue_.callAvailable();
+    ++ran;
+  }
+  if (ran == 0 && max_wait > ros::WallDuration(0)) queue_.callAvailable(std::min(max_wait, kInlinePoll));
+}
+
+void MultirotorSim::syncClock(int64_t t) {
+  // roscpp applies our own /clock on its internal thread (use_sim_time), which would cost the
+  // participants run here a wake-up of that thread per period: set the process's clock directly
+  // (the same value the /clock just published carries; the internal thread sets it again later).
+  // If that thread applies an older /clock afterwards (it lagged a whole period), the next call
+  // here puts it right again; a participant that sees it in between waits for the clock, as in
+  // threads mode (multirotor_controller_clock.h), so results do not change.
+  if (!ros::Time::isSimTime()) return;
+  const ros::Time stamp = ros::Time().fromNSec(static_cast<uint64_t>(t));
+  if (ros::Time::now() >= stamp) return;
+  ros::Time::setNow(stamp);
+  ++clock_sets_;
+}
+
 int MultirotorSim::rejectIndex(const std::string& key) {
   for (size_t i = 0; i < rejects_.size(); ++i)
     if (rejects_[i].key == key) return static_cast<int>(i);
@@ -174,18 +211,35 @@ bool MultirotorSim::waitForParticipants() {
       last_log = ros::WallTime::now();
     }
     clock_pub_.publish(clock_msg_);
-    queue_.callAvailable(ros::WallDuration(0.01));
+    serviceFor(ros::WallDuration(0.01));
   }
   // Let the connection handshakes finish both ways before the first state goes out.
   const ros::WallTime settle = ros::WallTime::now() + ros::WallDuration(lockstep_ && barrier_.size() ? 0.3 : 0.0);
-  while (ros::ok() && !stop_ && ros::WallTime::now() < settle) queue_.callAvailable(ros::WallDuration(0.01));
-  ROS_INFO("multirotor_sim: %zu vehicle(s), %d awaited participant(s), %s, control %.0f Hz, physics %.0f Hz",
-           io_.size(), barrier_.size(), lockstep_ ? "lockstep" : "real time", control_rate_,
-           control_rate_ * steps_per_period_);
+  while (ros::ok() && !stop_ && ros::WallTime::now() < settle) serviceFor(ros::WallDuration(0.01));
+  ROS_INFO("multirotor_sim: %zu vehicle(s), %d awaited participant(s), %s, control %.0f Hz, physics %.0f Hz, "
+           "executor %s", io_.size(), barrier_.size(), lockstep_ ? "lockstep" : "real time", control_rate_,
+           control_rate_ * steps_per_period_,
+           inline_claimed_ ? ("inline (" + std::to_string(InlineExecutor::instance().size()) +
+                              " participant nodelet(s) of this process)").c_str()
+                           : "threads");
   return ros::ok() && !stop_;
 }
 
 bool MultirotorSim::run() {
+  if (executor_inline_) {
+    inline_claimed_ = InlineExecutor::instance().claim("multirotor_sim " + pnh_.getNamespace());
+    if (!inline_claimed_)
+      ROS_WARN("multirotor_sim %s: ~executor inline: another simulator of this process runs its participants "
+               "inline; this one uses threads", pnh_.getNamespace().c_str());
+  }
+  // However the loop ends, the participants go back to their own threads (services keep working).
+  struct Release {
+    bool& claimed;
+    ~Release() {
+      if (claimed) InlineExecutor::instance().release();
+      claimed = false;
+    }
+  } release{inline_claimed_};
   if (!waitForParticipants()) return true;
   const ros::WallTime wall_start = ros::WallTime::now();
   const int64_t t_start = world_->timeNs();
@@ -213,13 +267,13 @@ bool MultirotorSim::run() {
           deadline = ros::WallTime::now() + ros::WallDuration(timeout_s_);
           continue;
         }
-        queue_.callAvailable(std::min(deadline - now, ros::WallDuration(0.05)));
+        serviceFor(std::min(deadline - now, ros::WallDuration(0.05)));
       }
       if (!ok || stop_ || !ros::ok()) break;
       if (answer_latency_s_.size() < answer_latency_s_.capacity())
         answer_latency_s_.push_back((ros::WallTime::now() - published).toSec());
     } else if (lockstep_) {
-      queue_.callAvailable(ros::WallDuration(0));
+      serviceFor(ros::WallDuration(0));
     } else {
       const ros::WallTime due = wall_start + ros::WallDuration(1e-9 * static_cast<double>(t + period_ns_ - t_start));
       for (ros::WallTime now = ros::WallTime::now(); now < due && ros::ok() && !stop_; now = ros::WallTime::now())

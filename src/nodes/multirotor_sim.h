@@ -26,6 +26,12 @@
  * never applied. All subscriptions sit on one callback queue serviced by the loop thread itself,
  * so an answer wakes the loop directly (no extra thread hop) and the world needs no lock.
  *
+ * Executor (`~executor`: inline | threads; default inline in lockstep, threads in real time;
+ * docs/executor.md): inline, the loop thread claims the process's InlineExecutor and, after
+ * publishing t_k, runs the callbacks of the participant nodelets of its own manager itself
+ * (inline_executor.h) until the barrier is complete: no thread wake-up per participant and hop.
+ * Participants in other processes answer as before. threads: they run on their own threads.
+ *
  * Files: multirotor_sim.cpp (set-up and the lockstep loop), multirotor_sim_params.cpp (parameter
  * parsing and validation), multirotor_sim_inputs.cpp (command, answer, push and hand callbacks),
  * multirotor_sim_messages.cpp (state messages, statistics).
@@ -111,6 +117,13 @@ class MultirotorSim {
   void setupIo();
   bool waitForParticipants();
   void stepPeriod();
+  /// Runs callbacks for at most max_wait of wall time: inline, the participant nodelets' and our
+  /// own available ones without blocking, and only if none was there, blocks on our own queue (at
+  /// most kInlinePoll, so the members are looked at again soon); threads: our own queue.
+  void serviceFor(ros::WallDuration max_wait);
+  /// Inline: ros::Time::now() is at least the open t_k before participants run here (roscpp
+  /// applies /clock on its internal thread; participants wait for it, multirotor_controller_clock.h).
+  void syncClock(int64_t t);
   /// Handles a lockstep timeout: counts misses, stops (required) or drops (optional) a
   /// participant that missed max_missed_answers in a row. Returns false if the run must stop.
   bool onTimeout(int64_t t);
@@ -153,6 +166,8 @@ class MultirotorSim {
   int64_t period_ns_ = 2000000;
   int steps_per_period_ = 2;
   bool lockstep_ = true;
+  bool executor_inline_ = false;  // ~executor asked for inline
+  bool inline_claimed_ = false;   // ... and this loop thread holds the process's InlineExecutor
   double timeout_s_ = 1.0;
   int max_missed_answers_ = 3;
   int64_t command_delay_ns_ = 2000000;
@@ -175,6 +190,7 @@ class MultirotorSim {
   ros::WallTime odom_published_;
   std::vector<double> answer_latency_s_;
   uint64_t periods_ = 0;
+  uint64_t clock_sets_ = 0;  // inline: times the process clock was set to the open t_k
   double build_s_ = 0.0, step_s_ = 0.0;  // wall time building state messages / stepping physics
 };
 

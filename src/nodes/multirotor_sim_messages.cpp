@@ -9,6 +9,7 @@
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
 
+#include "inline_executor.h"
 #include "multirotor_sim.h"
 
 #include "aerial_phri/ros/conversions.h"
@@ -164,7 +165,11 @@ void MultirotorSim::writeStats(double wall_s) {
     << "\nceiling_realtime_factor: " << (median > 0 ? period_s / median : 0.0)
     << "\nphysics_us_per_period: " << (periods_ ? 1e6 * step_s_ / periods_ : 0.0)
     << "\nbuild_us_per_period: " << (periods_ ? 1e6 * build_s_ / periods_ : 0.0)
-    << "\nlockstep_timeouts: " << timeouts_ << "\nrejected_messages: " << rejected_total_;
+    << "\nlockstep_timeouts: " << timeouts_ << "\nrejected_messages: " << rejected_total_
+    << "\nexecutor: " << (inline_claimed_ ? "inline" : "threads")
+    << "\ninline_participants: " << (inline_claimed_ ? InlineExecutor::instance().size() : 0)
+    << "\ninline_stalls: " << (inline_claimed_ ? InlineExecutor::instance().stalls() : 0)
+    << "\ninline_clock_sets: " << clock_sets_;
   const std::string by_topic = rejectedYaml();
   s << "\nrejected_by_topic:" << (by_topic.empty() ? " {}\n" : "\n" + by_topic);
   std::string dropped;

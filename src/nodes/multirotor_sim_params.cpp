@@ -84,6 +84,20 @@ void MultirotorSim::readParams() {
     fail(P("control_rate") + ": the period must be a whole number of physics steps in ns");
   world_params_.physics_dt_ns = period_ns_ / steps_per_period_;
   lockstep_ = pnh_.param("lockstep", true);
+  {
+    // docs/executor.md: inline (the loop thread runs the manager's participants) needs lockstep.
+    XmlRpcValue v;
+    std::string executor = lockstep_ ? "inline" : "threads";
+    if (pnh_.getParam("executor", v)) {
+      if (v.getType() != XmlRpcValue::TypeString) fail(P("executor") + " must be the string inline or threads");
+      if (!static_cast<std::string>(v).empty()) executor = static_cast<std::string>(v);
+    }
+    if (executor != "inline" && executor != "threads")
+      fail(P("executor") + " must be inline or threads, got '" + executor + "'");
+    if (executor == "inline" && !lockstep_)
+      fail(P("executor") + ": inline needs ~lockstep true (real time paces the loop to the wall clock: use threads)");
+    executor_inline_ = executor == "inline";
+  }
   timeout_s_ = numParam("lockstep_timeout", 1.0);
   if (!std::isfinite(timeout_s_) || timeout_s_ <= 0.0) fail(P("lockstep_timeout") + " must be > 0 s");
   const double delay = numParam("command_delay", -1.0);

@@ -5,6 +5,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "inline_executor.h"
+
 #include "trajectory_player.h"
 
 namespace aerial_phri {
@@ -13,12 +15,16 @@ class TrajectoryNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      player_.reset(new TrajectoryPlayer(getNodeHandle(), getPrivateNodeHandle()));
+      ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
+      // All its callbacks on one queue: the inline simulator's thread runs them, else a thread of its own.
+      inline_ = InlineExecutor::join(getName(), &nh, &pnh);
+      player_.reset(new TrajectoryPlayer(nh, pnh));
     } catch (const std::exception& e) {
       NODELET_FATAL("trajectory: %s", e.what());
       throw;
     }
   }
+  std::unique_ptr<InlineExecutor::Membership> inline_;  // outlives player_ (its subscriptions)
   std::unique_ptr<TrajectoryPlayer> player_;
 };
 

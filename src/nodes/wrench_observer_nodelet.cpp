@@ -4,6 +4,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "inline_executor.h"
+
 #include "wrench_observer.h"
 
 namespace aerial_phri {
@@ -12,13 +14,17 @@ class WrenchObserverNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      // getNodeHandle(): this nodelet's single-threaded queue, so callbacks never overlap.
-      observer_.reset(new WrenchObserverNode(getNodeHandle(), getPrivateNodeHandle()));
+      // One queue, run by one thread at a time (inline_executor.h), so callbacks never overlap.
+      ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
+      // All its callbacks on one queue: the inline simulator's thread runs them, else a thread of its own.
+      inline_ = InlineExecutor::join(getName(), &nh, &pnh);
+      observer_.reset(new WrenchObserverNode(nh, pnh));
     } catch (const std::exception& e) {
       NODELET_FATAL("wrench_observer refuses to start: %s", e.what());
       throw;
     }
   }
+  std::unique_ptr<InlineExecutor::Membership> inline_;  // outlives observer_ (its subscriptions)
   std::unique_ptr<WrenchObserverNode> observer_;
 };
 

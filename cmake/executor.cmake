@@ -1,0 +1,12 @@
+# Inline lockstep executor (issue 11; the registry itself is in 00_ros_common.cmake): rostests
+# test/ros/executor/*.test fly the whole loop in one manager with each executor.
+# (cmake/sim.cmake and recorder.cmake sort after this file: test for their sources, not targets.)
+if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_nodelet.cpp AND
+   EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/control/controller_factory.cpp)
+  find_package(rostest REQUIRED)
+  file(GLOB EXECUTOR_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/executor/*.test)
+  foreach(executor_rostest ${EXECUTOR_ROSTESTS})
+    add_rostest(${executor_rostest} DEPENDENCIES aerial_phri_sim_nodelets aerial_phri_control_nodelets
+                aerial_phri_estimation_nodelets aerial_phri_interaction_nodelets aerial_phri_recorder_nodelets)
+  endforeach()
+endif()
