@@ -63,7 +63,7 @@ install(TARGETS aerial_phri_core aerial_phri_info
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-foreach(share_dir urdf config launch)
+foreach(share_dir urdf config launch rviz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${share_dir})
     install(DIRECTORY ${share_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   endif()

@@ -4,12 +4,17 @@
   <arg name="vehicle" default="crazyflie_plus"/>
   <arg name="report" default="true"/>
   <arg name="output_dir" default="output"/>
+  <arg name="duration" default="60.0" doc="s of sim time (the report then ends the launch)"/>
+  <arg name="realtime" default="false" doc="true: paced to the wall clock (to watch it); false: lockstep"/>
+  <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/quad.rviz)"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="crazyflie"/>
     <arg name="ns" value="quad"/>
-    <arg name="duration" value="60.0"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="realtime" value="$(arg realtime)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
     <arg name="report" value="$(arg report)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
   </include>

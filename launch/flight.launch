@@ -27,8 +27,9 @@
   <arg name="report" default="true"/>
   <arg name="output_dir" default="output"/>
   <arg name="lockstep_timeout" default="1.0"/>
-  <!-- false: paced to the wall clock (rviz, interactive pushes, slow recorders) -->
-  <arg name="lockstep" default="true"/>
+  <!-- realtime:=true (or lockstep:=false): paced to the wall clock (rviz, interactive pushes) -->
+  <arg name="realtime" default="false"/>
+  <arg name="lockstep" default="$(eval not realtime)"/>
   <arg name="manager" default="flight_manager"/>
   <!-- Benchmarks (bench/interaction_loop_benchmark.py): the simulator stops stepping after
        stop_after s of sim time (0: never) and writes real-time factor and answer latency to
@@ -40,6 +41,22 @@
   <arg name="disturbance_feedback" default="false" doc="true: the controller subtracts wrench/estimate"/>
   <arg name="compliant" default="true" doc="admittance start mode: true compliant, false stiff"/>
   <arg name="estimate_topic" default="wrench/estimate" doc="the wrench estimate the admittance and disturbance feedback read"/>
+  <!-- rviz:=true: watch it (rviz/<rviz_config>.rviz; robot_state_publisher spins the rotors). -->
+  <arg name="rviz" default="false"/>
+  <arg name="rviz_config" default="$(eval 'quad' if vehicle.startswith('crazyflie') else 'hex')"/>
+
+  <!-- Every argument with a fixed set of values is checked here, before any node starts: a bad
+       one stops roslaunch (exit 1) with the valid values listed (launch/include/validate_args.launch). -->
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="law" value="$(arg law)"/>
+    <arg name="observer" value="$(arg observer)"/>
+    <!-- timeline is only used (and checked) when timeline_file is not given -->
+    <arg name="timeline" value="$(eval timeline if timeline_file.endswith('/config/timeline_' + timeline + '.yaml') else '')"/>
+    <arg name="booleans" value="noise=$(arg noise) report=$(arg report) realtime=$(arg realtime) lockstep=$(arg lockstep) admittance=$(arg admittance) disturbance_feedback=$(arg disturbance_feedback) compliant=$(arg compliant) rviz=$(arg rviz)"/>
+    <arg name="positive" value="duration=$(arg duration) lockstep_timeout=$(arg lockstep_timeout) model_mass_scale=$(arg model_mass_scale) model_inertia_scale=$(arg model_inertia_scale)"/>
+  </include>
+
   <arg name="use_observer" value="$(eval observer != 'none')"/>
   <!-- Lockstep participants: the controller and the trajectory are required (a missing answer
        stops the run), the observer and the admittance optional (dropped with a warning). -->
@@ -59,14 +76,14 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
     <!-- The trajectory player blocks in a service call to the controller (takeoff, land): the
          manager needs more threads than nodelets that may block. -->
     <param name="num_worker_threads" value="4"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
-        output="screen" required="true">
+        output="screen" required="true" clear_params="true">
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
@@ -85,7 +102,7 @@
 
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="controller"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true" clear_params="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
@@ -101,7 +118,7 @@
       <remap from="wrench/estimate" to="$(arg estimate_topic)"/>
     </node>
     <node if="$(arg use_observer)" pkg="nodelet" type="nodelet" name="observer"
-          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen">
+          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen" clear_params="true">
       <param name="mode" value="$(arg observer)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
@@ -109,7 +126,7 @@
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_observer.yaml"/>
     </node>
     <node if="$(arg admittance)" pkg="nodelet" type="nodelet" name="admittance"
-          args="load aerial_phri/admittance /$(arg manager)" output="screen">
+          args="load aerial_phri/admittance /$(arg manager)" output="screen" clear_params="true">
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
       <param name="compliant" value="$(arg compliant)"/>
@@ -119,7 +136,7 @@
       <remap from="wrench/estimate" to="$(arg estimate_topic)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="trajectory"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true" clear_params="true">
       <param name="timeline" value="$(arg timeline_file)"/>
       <param name="state_source" value="/$(arg manager)"/>
     </node>
@@ -127,7 +144,7 @@
 
   <!-- /usr/bin/python3: the ROS Python, whatever python3 comes first on PATH. -->
   <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report"
-        output="screen" required="true" launch-prefix="/usr/bin/python3">
+        output="screen" required="true" launch-prefix="/usr/bin/python3" clear_params="true">
     <rosparam subst_value="true">
       namespaces: [$(arg ns)]
       duration: $(arg duration)
@@ -137,4 +154,13 @@
       lockstep_ack: $(arg recorder)
     </rosparam>
   </node>
+  <!-- rviz:=true: the vehicle from its URDF, tf, true and estimated wrench, references, path. -->
+  <group if="$(arg rviz)">
+    <include file="$(find aerial_phri)/launch/include/rviz_vehicle.launch">
+      <arg name="ns" value="$(arg ns)"/>
+      <arg name="vehicle" value="$(arg vehicle)"/>
+    </include>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"
+          clear_params="true"/>
+  </group>
 </launch>

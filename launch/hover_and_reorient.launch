@@ -3,12 +3,17 @@
   <arg name="law" default="feedback_linearization"/>
   <arg name="report" default="true"/>
   <arg name="output_dir" default="output"/>
+  <arg name="duration" default="80.0" doc="s of sim time (the report then ends the launch)"/>
+  <arg name="realtime" default="false" doc="true: paced to the wall clock (to watch it); false: lockstep"/>
+  <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/hex.rviz)"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="hexarotor_tilted"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="hover_and_reorient"/>
     <arg name="ns" value="hex"/>
-    <arg name="duration" value="80.0"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="realtime" value="$(arg realtime)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
     <arg name="report" value="$(arg report)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
   </include>

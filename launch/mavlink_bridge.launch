@@ -24,14 +24,25 @@
   <arg name="use_sim_time" default="false" doc="true only for a board on the ROS clock (simulator behind MAVLink)"/>
   <arg name="manager" default="board_manager"/>
 
+  <!-- Parse-time checks (a bad value stops roslaunch with exit 1 and the valid values listed). -->
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="law" value="$(eval law if controller else '')"/>
+    <arg name="timeline" value="$(eval timeline if timeline_file.endswith('/config/timeline_' + timeline + '.yaml') else '')"/>
+    <arg name="transport" value="$(arg transport)"/>
+    <arg name="command_level" value="$(arg command_level)"/>
+    <arg name="booleans" value="controller=$(arg controller) use_sim_time=$(arg use_sim_time)"/>
+    <arg name="positive" value="bind_port=$(arg bind_port) remote_port=$(arg remote_port) baud=$(arg baud) model_scale=$(arg model_scale)"/>
+  </include>
+
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
     <param name="num_worker_threads" value="4"/>
   </node>
 
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="mavlink_bridge"
-          args="load aerial_phri/mavlink_bridge /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/mavlink_bridge /$(arg manager)" output="screen" required="true" clear_params="true">
       <rosparam command="load" file="$(arg config)"/>
       <param name="transport" value="$(arg transport)"/>
       <param name="udp/bind_address" value="$(arg bind_address)"/>
@@ -43,7 +54,7 @@
       <param name="command_level" value="$(arg command_level)"/>
     </node>
     <node if="$(arg controller)" pkg="nodelet" type="nodelet" name="controller"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true" clear_params="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_scale)"/>
@@ -52,7 +63,7 @@
       <remap from="reference" to="reference/nominal"/>
     </node>
     <node if="$(eval timeline_file != '')" pkg="nodelet" type="nodelet" name="trajectory"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen">
+          args="load aerial_phri/trajectory /$(arg manager)" output="screen" clear_params="true">
       <param name="timeline" value="$(arg timeline_file)"/>
     </node>
   </group>

@@ -21,8 +21,10 @@
   <arg name="output_dir" default="output"/>
   <arg name="duration" default="42.0"/>
   <!-- Lockstep (deterministic, not at the mercy of machine load); the report answers each state
-       as an optional participant so it loses nothing. lockstep:=false paces to the wall clock. -->
-  <arg name="lockstep" default="true"/>
+       as an optional participant so it loses nothing. realtime:=true (or lockstep:=false) paces to the wall clock. -->
+  <arg name="realtime" default="false"/>
+  <arg name="lockstep" default="$(eval not realtime)"/>
+  <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/hex.rviz); best with realtime:=true"/>
   <arg name="title" default="$(eval 'push_interaction_' + ('compliant' if str(compliant).lower() == 'true' else 'stiff'))"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="hexarotor_tilted"/>
@@ -39,18 +41,20 @@
     <arg name="estimate_topic" value="$(arg estimate_topic)"/>
     <arg name="disturbance_feedback" value="$(arg disturbance_feedback)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="realtime" value="$(arg realtime)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
     <arg name="recorder" value="$(arg lockstep)"/>
     <!-- The simulator stops stepping once the report has its data (it plots meanwhile). -->
     <arg name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
   </include>
   <group ns="hex">
     <node pkg="aerial_phri" type="push_script.py" name="person" output="screen"
-          launch-prefix="/usr/bin/python3">
+          launch-prefix="/usr/bin/python3" clear_params="true">
       <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
     </node>
   </group>
   <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen" required="true"
-        launch-prefix="/usr/bin/python3">
+        launch-prefix="/usr/bin/python3" clear_params="true">
     <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
     <rosparam command="load" ns="admittance" file="$(find aerial_phri)/config/hexarotor_tilted_admittance.yaml"/>
     <param name="compliant" value="$(arg compliant)"/>

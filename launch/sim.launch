@@ -21,6 +21,14 @@
   <arg name="manager" default="" doc="nodelet manager to load into; empty = own process"/>
   <arg name="state_publisher" default="false" doc="robot_state_publisher for the rotor links"/>
 
+  <!-- Parse-time checks (a bad value stops roslaunch with exit 1 and the valid values listed). -->
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="rotors" value="$(arg rotors)"/>
+    <arg name="booleans" value="lockstep=$(arg lockstep) noise=$(arg noise) state_publisher=$(arg state_publisher)"/>
+    <arg name="positive" value="control_rate=$(arg control_rate) physics_rate=$(arg physics_rate)"/>
+  </include>
+
   <param name="/use_sim_time" value="true"/>
   <arg name="participant_node_yaml" value="$(eval '' if participant_node == '' else ', node: ' + participant_node)"/>
   <arg name="participants" if="$(eval participant != '')"
@@ -35,7 +43,7 @@
   <arg name="sim_type" value="$(eval 'multirotor_sim' if manager == '' else 'nodelet')"/>
   <arg name="sim_args" value="$(eval '' if manager == '' else 'load aerial_phri/multirotor_sim ' + manager)"/>
   <node pkg="$(arg sim_pkg)" type="$(arg sim_type)" name="multirotor_sim" args="$(arg sim_args)"
-        output="screen" required="true">
+        output="screen" required="true" clear_params="true">
     <rosparam command="load" file="$(find aerial_phri)/config/sim.yaml"/>
     <rosparam subst_value="true">
       lockstep: $(arg lockstep)
@@ -51,7 +59,7 @@
   </node>
 
   <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
-        name="robot_state_publisher" ns="$(arg ns)">
+        name="robot_state_publisher" ns="$(arg ns)" clear_params="true">
     <param name="robot_description" textfile="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
     <param name="frame_prefix" value="$(arg ns)/"/>
   </node>

@@ -1,0 +1,58 @@
+<!-- One vehicle's flight stack in namespace ns, as nodelets of an existing manager: controller,
+     momentum observer, admittance and trajectory player (what flight.launch loads with
+     observer:=momentum admittance:=true disturbance_feedback:=true), for launch files that put
+     several vehicles into one simulator (quad_vs_hex.launch). Not a scenario of its own. The
+     simulator's vehicle entry must declare controller, trajectory, observer and admittance as
+     participants of node /manager (lockstep). -->
+<launch>
+  <arg name="ns"/>
+  <arg name="vehicle"/>
+  <arg name="law"/>
+  <arg name="manager"/>
+  <arg name="timeline_file"/>
+  <arg name="lockstep" default="true"/>
+  <arg name="model_scale" default="1.0"/>
+  <arg name="compliant" default="true"/>
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="law" value="$(arg law)"/>
+    <arg name="booleans" value="lockstep=$(arg lockstep) compliant=$(arg compliant)"/>
+    <arg name="positive" value="model_scale=$(arg model_scale)"/>
+  </include>
+  <arg name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
+  <group ns="$(arg ns)">
+    <node pkg="nodelet" type="nodelet" name="controller" clear_params="true"
+          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
+      <param name="law" value="$(arg law)"/>
+      <param name="urdf" value="$(arg urdf)"/>
+      <param name="model_mass_scale" value="$(arg model_scale)"/>
+      <param name="model_inertia_scale" value="$(arg model_scale)"/>
+      <param name="disturbance_feedback" value="true"/>
+      <param name="state_source" value="/$(arg manager)"/>
+      <param name="reference_lockstep" value="$(arg lockstep)"/>
+      <param name="estimate_lockstep" value="$(arg lockstep)"/>
+      <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="observer" clear_params="true"
+          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen">
+      <param name="mode" value="momentum"/>
+      <param name="urdf" value="$(arg urdf)"/>
+      <param name="model_mass_scale" value="$(arg model_scale)"/>
+      <param name="model_inertia_scale" value="$(arg model_scale)"/>
+      <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_observer.yaml"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="admittance" clear_params="true"
+          args="load aerial_phri/admittance /$(arg manager)" output="screen">
+      <param name="urdf" value="$(arg urdf)"/>
+      <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
+      <param name="compliant" value="$(arg compliant)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="wait_for_tare" value="true"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="trajectory" clear_params="true"
+          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
+      <param name="timeline" value="$(arg timeline_file)"/>
+      <param name="state_source" value="/$(arg manager)"/>
+    </node>
+  </group>
+</launch>

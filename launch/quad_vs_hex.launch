@@ -1,0 +1,126 @@
+<!-- The tilted hexarotor (/hex, y = +0.6 m) and a Crazyflie-class quadrotor (/quad, y = -0.6 m)
+     side by side in one simulated world, each with the momentum observer, the admittance and
+     disturbance feedback, pushed by the same scripted person at the same times
+     (config/pushes_interaction.yaml for the hexarotor, config/pushes_quad.yaml: the same script
+     scaled to the quadrotor's mass and size). The hexarotor holds its attitude under the roll
+     torque and yields to the twist on SO(3); the quadrotor shapes x, y, z and yaw only (its thrust
+     is along body z), so the roll torque is only rejected. Headless and in lockstep by default;
+     the report prints both namespaces.
+       roslaunch aerial_phri quad_vs_hex.launch [rviz:=true realtime:=true] [compliant:=false]
+     Arguments: hex_law (feedback_linearization | super_twisting), quad_law (cascaded_pid |
+     geometric), quad (crazyflie_x | crazyflie_plus), compliant, model_scale (the controllers' and
+     observers' model vs the URDF), noise, duration (s sim), report, output_dir, realtime, rviz. -->
+<launch>
+  <arg name="hex_law" default="super_twisting"/>
+  <arg name="quad" default="crazyflie_x"/>
+  <arg name="quad_law" default="geometric"/>
+  <arg name="compliant" default="true"/>
+  <arg name="model_scale" default="0.9"/>
+  <arg name="noise" default="true"/>
+  <arg name="duration" default="42.0"/>
+  <arg name="report" default="true"/>
+  <arg name="output_dir" default="output"/>
+  <arg name="realtime" default="false"/>
+  <arg name="lockstep" default="$(eval not realtime)"/>
+  <arg name="rviz" default="false"/>
+  <arg name="lockstep_timeout" default="1.0"/>
+  <arg name="manager" default="flight_manager"/>
+
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="booleans" value="compliant=$(arg compliant) noise=$(arg noise) report=$(arg report) realtime=$(arg realtime) lockstep=$(arg lockstep) rviz=$(arg rviz)"/>
+    <arg name="positive" value="model_scale=$(arg model_scale) duration=$(arg duration) lockstep_timeout=$(arg lockstep_timeout)"/>
+  </include>
+  <!-- The quadrotor slot takes a quadrotor (and vehicle_stack.launch checks each law). -->
+  <arg name="check_quad" value="$(eval quad in ['crazyflie_x', 'crazyflie_plus'] or {}['quad:=%s is not a quadrotor; valid: crazyflie_x | crazyflie_plus' % quad])"/>
+
+  <arg name="recorder" value="$(eval report and lockstep)"/>
+  <arg name="recorder_participant" value="$(eval ', {name: recorder, topic: recorder/ack, required: false}' if recorder else '')"/>
+  <arg name="stack" value="{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
+                           {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true},
+                           {name: observer, topic: wrench/estimate, node: /$(arg manager), required: false},
+                           {name: admittance, topic: reference, node: /$(arg manager), required: false}"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
+    <!-- two trajectory players may block in a service call to their controller -->
+    <param name="num_worker_threads" value="6"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
+        output="screen" required="true" clear_params="true">
+    <param name="noise" value="$(arg noise)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <param name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
+    <rosparam subst_value="true">
+      vehicles:
+        - name: hex
+          urdf: $(find aerial_phri)/urdf/hexarotor_tilted.urdf
+          initial_position: [0.0, 0.6, 0.0]
+          participants: [$(arg stack) $(arg recorder_participant)]
+        - name: quad
+          urdf: $(find aerial_phri)/urdf/$(arg quad).urdf
+          initial_position: [0.0, -0.6, 0.0]
+          participants: [$(arg stack) $(arg recorder_participant)]
+    </rosparam>
+  </node>
+
+  <include file="$(find aerial_phri)/launch/include/vehicle_stack.launch">
+    <arg name="ns" value="hex"/>
+    <arg name="vehicle" value="hexarotor_tilted"/>
+    <arg name="law" value="$(arg hex_law)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="timeline_file" value="$(find aerial_phri)/config/timeline_quad_vs_hex_hex.yaml"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="model_scale" value="$(arg model_scale)"/>
+    <arg name="compliant" value="$(arg compliant)"/>
+  </include>
+  <include file="$(find aerial_phri)/launch/include/vehicle_stack.launch">
+    <arg name="ns" value="quad"/>
+    <arg name="vehicle" value="$(arg quad)"/>
+    <arg name="law" value="$(arg quad_law)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="timeline_file" value="$(find aerial_phri)/config/timeline_quad_vs_hex_quad.yaml"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="model_scale" value="$(arg model_scale)"/>
+    <arg name="compliant" value="$(arg compliant)"/>
+  </include>
+
+  <!-- The same person for both: every push at the same sim time. -->
+  <node ns="hex" pkg="aerial_phri" type="push_script.py" name="person" output="screen"
+        launch-prefix="/usr/bin/python3" clear_params="true">
+    <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
+  </node>
+  <node ns="quad" pkg="aerial_phri" type="push_script.py" name="person" output="screen"
+        launch-prefix="/usr/bin/python3" clear_params="true">
+    <rosparam command="load" file="$(find aerial_phri)/config/pushes_quad.yaml"/>
+  </node>
+
+  <!-- One report for both namespaces. Its per-push lines take one push list and one stiffness,
+       and the two vehicles have their own, so it scores deviations only; the per-push figures of
+       both vehicles (displacement vs F/K) are checked by test/ros/launch/quad_vs_hex.test. -->
+  <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report" output="screen"
+        required="true" launch-prefix="/usr/bin/python3" clear_params="true">
+    <param name="compliant" value="$(arg compliant)"/>
+    <rosparam subst_value="true">
+      namespaces: [hex, quad]
+      duration: $(arg duration)
+      settle_after: 8.0
+      output_dir: $(arg output_dir)
+      title: quad_vs_hex
+      lockstep_ack: $(arg recorder)
+      manager: /$(arg manager)
+    </rosparam>
+  </node>
+
+  <group if="$(arg rviz)">
+    <include file="$(find aerial_phri)/launch/include/rviz_vehicle.launch">
+      <arg name="ns" value="hex"/>
+      <arg name="vehicle" value="hexarotor_tilted"/>
+    </include>
+    <include file="$(find aerial_phri)/launch/include/rviz_vehicle.launch">
+      <arg name="ns" value="quad"/>
+      <arg name="vehicle" value="$(arg quad)"/>
+    </include>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/quad_vs_hex.rviz" clear_params="true"/>
+  </group>
+</launch>
