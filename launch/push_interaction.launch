@@ -10,6 +10,7 @@
      observer:=none estimate_topic:=wrench/true: the admittance reads the simulator's true
      wrench instead (development without an observer). -->
 <launch>
+  <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | octorotor_tilted (fully actuated: the script includes a roll torque)"/>
   <arg name="law" default="super_twisting"/>
   <arg name="compliant" default="true"/>
   <arg name="observer" default="momentum"/>
@@ -27,7 +28,7 @@
   <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/hex.rviz); best with realtime:=true"/>
   <arg name="title" default="$(eval 'push_interaction_' + ('compliant' if str(compliant).lower() == 'true' else 'stiff'))"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
-    <arg name="vehicle" value="hexarotor_tilted"/>
+    <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="push_interaction"/>
     <arg name="ns" value="hex"/>
@@ -56,7 +57,7 @@
   <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen" required="true"
         launch-prefix="/usr/bin/python3" clear_params="true">
     <rosparam command="load" file="$(find aerial_phri)/config/pushes_interaction.yaml"/>
-    <rosparam command="load" ns="admittance" file="$(find aerial_phri)/config/hexarotor_tilted_admittance.yaml"/>
+    <rosparam command="load" ns="admittance" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
     <param name="compliant" value="$(arg compliant)"/>
     <param name="lockstep_ack" value="$(arg lockstep)"/>
     <rosparam subst_value="true">

@@ -24,6 +24,7 @@ PKGS=(
   libbenchmark-dev libtinyxml2-dev liburdfdom-headers-dev libyaml-cpp-dev
   colcon python3-colcon-ros python3-colcon-cmake python3-colcon-bash
   python3-colcon-test-result
+  rviz xvfb xauth libgl1-mesa-dri imagemagick  # rviz:=true, and rviz under Xvfb (scripts/screenshot_rviz.sh, rviz config test)
   python3-venv  # the MAVLink bridge's pinned pymavlink venv (scripts/mavlink_venv.sh)
 )
 
