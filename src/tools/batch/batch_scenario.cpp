@@ -13,6 +13,8 @@
 #include "aerial_phri/model/model_error.h"
 #include "aerial_phri/model/static_wrench_solver.h"
 #include "aerial_phri/model/urdf_loader.h"
+#include "aerial_phri/model/wrench_envelope.h"
+#include "aerial_phri/trajectory/envelope_stretcher.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -227,6 +229,16 @@ Scenario loadScenario(const ScenarioOptions& o) {
   }
   const std::string err = s.timeline.validate();
   if (!err.empty()) fail("timeline: " + err);
+  if (o.envelope_fit) {  // TrajectoryPlayer::fitToEnvelope with its default parameters
+    const WrenchEnvelope envelope(s.vehicle);
+    if (envelope.fullyActuated()) {
+      try {
+        s.timeline = EnvelopeStretcher(envelope, EnvelopeStretchParams()).fit(s.timeline);
+      } catch (const TimelineError& e) {
+        fail(std::string("timeline: ") + e.what());
+      }
+    }
+  }
 
   // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------
   if (o.pushes_file != "none") {

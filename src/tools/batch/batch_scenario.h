@@ -52,6 +52,9 @@ struct ScenarioOptions {
   bool start_hovering = false;
   double hover_height = 1.0;
   double tare_at = -1.0;                   ///< s: `tare` service call at the first state >= this; < 0: none
+  /// The trajectory player fits the timeline to the rotor envelope when it gets a URDF (~urdf or
+  /// robot_description, e.g. flight.launch rviz:=true); flight.launch's default gives it none.
+  bool envelope_fit = false;
 };
 
 struct Scenario {
