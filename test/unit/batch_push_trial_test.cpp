@@ -4,6 +4,8 @@
 // test/ros/batch/batch_reproduces_ros.test.
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -97,4 +99,43 @@ TEST(BatchPushTrial, StiffHolds) {
                 run, r.force, 1e3 * r.displacement, 1e3 * r.f_over_k, ratio, 1e3 * r.peak_deviation);
     EXPECT_LT(std::abs(ratio), 0.03);  // measured 0.001-0.003 (disturbance feedback cancels the push)
   }
+}
+
+TEST(BatchScenario, BadScenarioIsRefusedNamingTheFileAndKey) {
+  // A scenario the nodes would refuse at start-up stops the runner with the file and key named.
+  auto message = [](ScenarioOptions o) -> std::string {
+    o.pkg_dir = AERIAL_PHRI_SOURCE_DIR;
+    try {
+      loadScenario(o);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ScenarioOptions o;
+  o.vehicle = "no_such_vehicle";
+  EXPECT_NE(message(o).find("no_such_vehicle.urdf"), std::string::npos) << message(o);
+  o = ScenarioOptions();
+  o.observer = "kalman";
+  EXPECT_NE(message(o).find("observer"), std::string::npos) << message(o);
+  o = ScenarioOptions();
+  o.model_scale = 0.0;
+  EXPECT_NE(message(o).find("model scale"), std::string::npos) << message(o);
+  // A push the simulator would reject (1e6 N: beyond push/max_force) is refused by name.
+  const std::string path = ::testing::TempDir() + "batch_bad_pushes.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("pushes:\n  - {t: 1.0, force: [1.0e6, 0, 0], duration: 1.0}\n", f);
+    std::fclose(f);
+  }
+  o = ScenarioOptions();
+  o.pushes_file = path;
+  const std::string m = message(o);
+  EXPECT_NE(m.find("pushes[0]"), std::string::npos) << m;
+  EXPECT_NE(m.find("max_force"), std::string::npos) << m;
+  // NaN in a push never reaches the world either.
+  EXPECT_THROW(makePush(1.0, 1.0, Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Vector3d::Zero(),
+                        Eigen::Vector3d::Zero(), true, sim::PushLimits(), "push"),
+               std::runtime_error);
 }
