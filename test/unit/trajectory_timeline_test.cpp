@@ -61,7 +61,7 @@ TEST(Timeline, ShippedSixDofTrackingMatchesTheIssue) {
   EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, -0.2, -0.52), gen.sample(36).R_W_B), 1e-9);
   EXPECT_LT(geodesicAngle(Eigen::Matrix3d::Identity(), gen.sample(45).R_W_B), 1e-9);
   EXPECT_LT((gen.sample(50).p_W - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
-  EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, 0, 0), gen.sample(16).R_W_B), 1e-9);
+  EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, 0, 0), gen.sample(17).R_W_B), 1e-9);  // 15-16.5 s
   // Jerk and snap of the 2 m move over 5 s (the geometric law's feedforward): at its midpoint
   // jerk -30 d / T^3 and snap 0; at rest after it both zero.
   EXPECT_NEAR(gen.sample(32.5).jerk_W.x(), -30.0 * -2.0 / 125.0, 1e-12);  // m/s^3

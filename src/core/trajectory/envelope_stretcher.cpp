@@ -17,7 +17,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A segment counts as within the share up to this relative excess (sampling and rounding), and
 // a stretch aims this far below it so that the re-check passes.
 constexpr double kShareTolerance = 1e-6;
-constexpr int kMaxPasses = 12;
+constexpr int kMaxPasses = 40;
+// After the first pass a segment still over the share is over because of a segment of the other
+// kind overlapping it, which its own stretch shifts: aim 1 % lower so that the passes converge.
+constexpr double kLaterPassMargin = 1.01;
 
 std::string fmt(const char* f, double a) {
   char buf[64];
@@ -177,7 +180,8 @@ Timeline EnvelopeStretcher::fit(const Timeline& timeline,
       s.peak_time = t_peak;
       if (!stretch || peak <= limit) continue;
       // rho(k) = rho / k^2 (wrench_envelope.h): aim just below the share.
-      const double k = std::sqrt(peak / params_.share) * (1.0 + 0.5 * kShareTolerance);
+      const double k = std::sqrt(peak / params_.share) *
+                       (first_pass ? 1.0 + 0.5 * kShareTolerance : kLaterPassMargin);
       const double T_new = T * k;
       if (T_new > params_.max_stretch * s.nominal_duration)
         throw TimelineError("timeline `" + tname + "`: " + s.name + " demands " +
