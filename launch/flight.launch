@@ -83,6 +83,7 @@
     </rosparam>
   </node>
 
+  <arg name="envelope_share" default="0.8" doc="trajectory: peak demand allowed, share of the rotor envelope"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="controller"
           args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
@@ -118,10 +119,14 @@
       <param name="wait_for_tare" value="$(arg use_observer)"/>
       <remap from="wrench/estimate" to="$(arg estimate_topic)"/>
     </node>
+    <!-- The trajectory checks the timeline against the rotor envelope of the vehicle and
+         stretches segments that ask for more than envelope_share of it (docs/timelines.md). -->
     <node pkg="nodelet" type="nodelet" name="trajectory"
           args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
       <param name="timeline" value="$(arg timeline_file)"/>
       <param name="state_source" value="/$(arg manager)"/>
+      <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
+      <param name="envelope_share" value="$(arg envelope_share)"/>
     </node>
   </group>
 
