@@ -74,6 +74,7 @@ void TrajectoryPlayer::fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh) 
   if (urdf.empty() && !nh.searchParam("robot_description", found)) {
     ROS_INFO("trajectory: no `%s` and no robot_description: the timeline is not checked against "
              "the rotor envelope", pnh.resolveName("urdf").c_str());
+    pnh.setParam("envelope/checked", false);
     return;
   }
   const VehicleParams vehicle = ros_conv::loadVehicleModelParam(nh, pnh);
@@ -82,6 +83,7 @@ void TrajectoryPlayer::fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh) 
     ROS_INFO("trajectory: `%s` is not fully actuated (its law tilts to move and does not follow "
              "the reference attitude): the timeline is not checked against the rotor envelope",
              vehicle.name.c_str());
+    pnh.setParam("envelope/checked", false);
     return;
   }
   std::vector<SegmentStretch> report;
@@ -107,6 +109,7 @@ void TrajectoryPlayer::fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh) 
     }
   }
   pnh.setParam("envelope/stretches", lines);
+  pnh.setParam("envelope/checked", true);
   ROS_INFO("trajectory: %zu segments checked against `%s`'s rotor envelope (share %.2f): %d "
            "stretched, %d over the share; end_time %.3f s", report.size(), vehicle.name.c_str(),
            params.share, stretched, over, timeline_.end_time);

@@ -22,7 +22,8 @@
  * robot_description, ros/vehicle_model_param.h) of a fully-actuated vehicle, every segment is
  * checked at load against the rotor-limit wrench envelope at its reference attitude and a segment
  * whose peak demand exceeds ~envelope_share is stretched (logged: segment, nominal and new
- * duration; the lines are also left in ~envelope/stretches, a list of strings); a reference the
+ * duration; the lines are also left in ~envelope/stretches, a list of strings, and
+ * ~envelope/checked tells whether the check ran); a reference the
  * vehicle can never fly stops the node with the event named. No description, or a quadrotor
  * (whose law tilts instead of following the attitude): not checked, said once at start.
  *

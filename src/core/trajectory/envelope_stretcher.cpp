@@ -30,7 +30,7 @@ std::string fmt(const char* f, double a) {
 
 std::string vec3(const Eigen::Vector3d& v) {
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "(%g, %g, %g)", v(0), v(1), v(2));
+  std::snprintf(buf, sizeof(buf), "(%g, %g, %g)", v(0) + 0.0, v(1) + 0.0, v(2) + 0.0);  // no "-0"
   return buf;
 }
 
