@@ -6,9 +6,6 @@ the simulated vehicle) and checks the physical numbers. ~scenario selects the ch
   hover_and_reorient  position error < 1 cm RMS, < 2 cm max from t = 10 s; each angle reaches 90 %
                       of its change within 1.0 s (roll, pitch) / 1.2 s (yaw); attitude error
                       < 0.02 rad RMS during holds
-  six_dof_tracking    position error < 2 cm RMS, < 5 cm max from t = 10 s where the reference is
-                      inside the rotor envelope (see check_six_dof_tracking); attitude < 0.03 rad
-                      RMS throughout
   crazyflie           per unsmoothed step: overshoot < 15 % of the step, settled within 2 % of the
                       step in < 4 s; lands and disarms
   quad_roll_ignored   a quadrotor given a 0.2 rad roll reference keeps position (deviation < 5 cm
@@ -22,8 +19,8 @@ the simulated vehicle) and checks the physical numbers. ~scenario selects the ch
                       with warnings naming the field; the vehicle stays within 2 cm
 
 Errors compare odometry at t_k with the reference stamped t_k (the timeline's pose at t_k).
-Every figure is printed next to the issue's requirement above; what is asserted is the figure
-measured with the shipped laws plus a stated margin (ASSERT below, "measured" in each comment), so
+The 6-DoF scenario has its own script (six_dof_tracking_test.py). Every figure is printed next
+to the issue's requirement above; what is asserted is the figure measured with the shipped laws plus a stated margin (ASSERT below, "measured" in each comment), so
 that a regression fails long before the requirement is reached. Parameters: ~scenario, ~ns, ~end_time (s sim), plus per-scenario ones."""
 import math
 import re
@@ -40,7 +37,6 @@ ASSERT = {
     "crazyflie": {"overshoot": 0.08, "settle": 2.2},    # measured 5.1 %, 1.40 s
     "quad_roll_ignored": {"dev": 0.012, "tilt": 0.018},  # measured 4.4 mm, 0.011 rad
     "nan_reference": {"dev": 0.008},                    # measured 4.2 mm
-    "six_dof_tracking": {"f_rms": 0.005, "f_max": 0.015, "a_rms": 0.02},  # 2.0 mm, 7.3 mm, 0.014
     "stale_odometry": {"tilt": 0.02},                   # measured 0.0076 rad
 }
 
@@ -249,33 +245,6 @@ class FlightTest(unittest.TestCase):
         lim = ASSERT["nodelet_hover"]
         self.assertLess(e_rms, lim["e_rms"])
         self.assertLess(e_max, lim["e_max"])
-        self.assertLess(a_rms, lim["a_rms"])
-
-    def check_six_dof_tracking(self):
-        # Issue 4's moves are made while the hexarotor is tilted (roll 0.2 from 15 s, pitch -0.2
-        # from 25 s). Decelerating them needs more lateral force than the rotor limits allow at
-        # that tilt (static wrench solver on urdf/hexarotor_tilted.urdf: at roll 0.2 the largest
-        # feasible acceleration along -(1,-1)/sqrt(2) is 0.205 m/s^2, the 20-24 s minimum-jerk
-        # move peaks at 0.51; at (0.2, -0.2, -0.52) along +x 0.215 m/s^2, the 30-35 s move peaks
-        # at 0.46). There the allocator keeps thrust and attitude and clips the lateral force, as
-        # issue 4's saturation rule says. So the position limits are asserted where the reference
-        # is feasible (~feasible_windows), the attitude limit everywhere, and the whole-run
-        # position figures are printed.
-        windows = rospy.get_param("~feasible_windows", [[10.0, 20.0], [45.0, 55.0]])
-        s = self.fly()
-        self.assertEqual(self.rec.timeouts, 0)
-        e_rms, e_max, a_rms, a_max = self.position_metrics(s, 10.0)
-        print("  whole run from 10 s (reference partly outside the envelope): position error RMS "
-              "%.2f mm, max %.2f mm; attitude error RMS %.4f rad, max %.4f rad" %
-              (1e3 * e_rms, 1e3 * e_max, a_rms, a_max))
-        feasible = [dist(x[1], x[4]) for x in s if any(w[0] <= x[0] < w[1] for w in windows)]
-        f_rms, f_max = rms(feasible), max(feasible)
-        print("  where the reference is feasible %s: position error RMS %.2f mm, max %.2f mm "
-              "(requirement 20 / 50 mm; attitude RMS requirement 0.03 rad)" %
-              (windows, 1e3 * f_rms, 1e3 * f_max))
-        lim = ASSERT["six_dof_tracking"]
-        self.assertLess(f_rms, lim["f_rms"])
-        self.assertLess(f_max, lim["f_max"])
         self.assertLess(a_rms, lim["a_rms"])
 
     def check_crazyflie(self):
