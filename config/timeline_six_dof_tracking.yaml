@@ -4,7 +4,7 @@
 # envelope gives at those attitudes, so the trajectory node stretches them to 80 % of it at load
 # and logs each stretch (docs/timelines.md).
 # The roll and pitch changes take 1.5 s, not a 0.3 s step: holding roll 0.2 rad uses nearly all
-# of the +y force margin (about 0.22 g), so an attitude overshoot past ~0.22 rad leaves the static
+# of the +y force margin (about 0.22 g), so an attitude overshoot past 0.215 rad (aerial_phri_info: max_hold_angle) leaves the static
 # envelope and the vehicle slides and sinks until its position loop recovers (measured in the
 # closed-loop harness with the shipped feedback-linearization gains: a 0.3-0.6 s step overshoots to
 # 0.24-0.25 rad and the vehicle drops 0.75 m; 1.0 s and slower: no overshoot, 4 mm RMS). The

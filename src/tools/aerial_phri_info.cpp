@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
           << num(-envelope.maxAcceleration(Eigen::Matrix3d::Identity(), -e)) << ", max: "
           << num(envelope.maxAcceleration(Eigen::Matrix3d::Identity(), e)) << "}\n";
       }
+      y << "# largest roll and pitch (rad) the vehicle can hold at rest (timelines beyond are refused)\n";
+      y << "max_hold_angle: {roll: {min: " << num(-envelope.maxHoldAngle(-Eigen::Vector3d::UnitX()))
+        << ", max: " << num(envelope.maxHoldAngle(Eigen::Vector3d::UnitX())) << "}, pitch: {min: "
+        << num(-envelope.maxHoldAngle(-Eigen::Vector3d::UnitY())) << ", max: "
+        << num(envelope.maxHoldAngle(Eigen::Vector3d::UnitY())) << "}}\n";
     }
     std::cout << y.str();
     return 0;

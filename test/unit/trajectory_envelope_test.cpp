@@ -63,6 +63,24 @@ TEST(WrenchEnvelope, HexarotorMatchesTheExactHoverEnvelope) {
                             Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).static_feasible);
 }
 
+TEST(WrenchEnvelope, HexarotorHoldsRollPointTwoWithLittleToSpare) {
+  // DESIGN: holding roll +0.2 rad uses almost all of the +y margin.
+  const VehicleParams p = test::loadVehicle("hexarotor_tilted");
+  const WrenchEnvelope env(p);
+  const double roll_max = env.maxHoldAngle(Eigen::Vector3d::UnitX());
+  std::printf("hexarotor: largest roll held at rest %.4f rad, pitch %.4f rad\n", roll_max,
+              env.maxHoldAngle(Eigen::Vector3d::UnitY()));
+  EXPECT_GT(roll_max, 0.2);
+  EXPECT_LT(roll_max, 0.25);
+  // At the boundary the static hold is (just) inside, a little beyond it is not.
+  auto hold = [&](double roll) {
+    return env.demandOf(rotationFromRollPitchYaw(roll, 0, 0), Eigen::Vector3d::Zero(),
+                        Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).static_feasible;
+  };
+  EXPECT_TRUE(hold(roll_max - 1e-4));
+  EXPECT_FALSE(hold(roll_max + 1e-4));
+}
+
 TEST(WrenchEnvelope, OctorotorBisectionMatchesTheExactHoverEnvelope) {
   // n = 8: the bounded least-squares bisection against aerial_phri_info's vertex enumeration.
   const VehicleParams p = test::loadVehicle("octorotor_tilted");

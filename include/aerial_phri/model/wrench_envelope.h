@@ -65,6 +65,11 @@ class WrenchEnvelope {
   /// at rest, to holding attitude R_W_B (0 if the hold is infeasible). aerial_phri_info prints it.
   double maxAcceleration(const Eigen::Matrix3d& R_W_B, const Eigen::Vector3d& dir_W) const;
 
+  /// Largest angle (rad, in [0, pi/2]) of a rotation from level about the unit axis axis_W (world)
+  /// that the vehicle can hold at rest (bisection to 1e-6 rad on the static feasibility, which is
+  /// lost at the first boundary crossing). 0 if even level hover is infeasible.
+  double maxHoldAngle(const Eigen::Vector3d& axis_W) const;
+
  private:
   /// Full-rank n = 6: rho by the ratio test on u = A^-1 w.
   double demandSquare(const Vector6d& static_B, const Vector6d& dynamic_B) const;

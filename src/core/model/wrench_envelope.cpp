@@ -121,4 +121,22 @@ double WrenchEnvelope::maxAcceleration(const Eigen::Matrix3d& R_W_B,
   return d.demand > 0.0 ? 1.0 / d.demand : kInf;
 }
 
+double WrenchEnvelope::maxHoldAngle(const Eigen::Vector3d& axis_W) const {
+  const Eigen::Vector3d axis = axis_W.normalized();
+  auto holds = [&](double angle) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    Vector6d w = Vector6d::Zero();
+    w.head<3>() = R.transpose() * Eigen::Vector3d(0.0, 0.0, params_.mass * gravity_);
+    return contains(w);
+  };
+  if (!holds(0.0)) return 0.0;
+  double lo = 0.0, hi = M_PI / 2;
+  if (holds(hi)) return hi;
+  while (hi - lo > 1e-6) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace aerial_phri
