@@ -1,14 +1,14 @@
 # 6-DoF trajectory tracking (Rajappa (thesis) §5.7.2), tilted-propeller hexarotor.
-# Units and frames as timeline_hover_and_reorient.yaml. The timeline as in the thesis; the moves
-# made while tilted (20 s, 30 s) and the attitude steps ask for more than the hexarotor's rotor
-# envelope gives at those attitudes, so the trajectory node stretches them to 80 % of it at load
-# and logs each stretch (docs/timelines.md).
-# The roll and pitch changes take 1.5 s, not a 0.3 s step: holding roll 0.2 rad uses nearly all
-# of the +y force margin (about 0.22 g), so an attitude overshoot past 0.215 rad (aerial_phri_info: max_hold_angle) leaves the static
-# envelope and the vehicle slides and sinks until its position loop recovers (measured in the
-# closed-loop harness with the shipped feedback-linearization gains: a 0.3-0.6 s step overshoots to
-# 0.24-0.25 rad and the vehicle drops 0.75 m; 1.0 s and slower: no overshoot, 4 mm RMS). The
-# envelope check cannot see this (it is the law's transient, not the reference's demand).
+# Units and frames as timeline_hover_and_reorient.yaml. The moves made while tilted (20 s, 30 s)
+# and the return home ask for more than the hexarotor's rotor envelope gives at those attitudes,
+# so the trajectory node stretches them to 80 % of it at load and logs each stretch
+# (docs/timelines.md).
+# The roll and pitch changes take 1.5 s, not a 0.3 s step: the largest roll the hexarotor can hold
+# at rest is 0.215 rad (aerial_phri_info: max_hold_angle), so an attitude overshoot past it leaves
+# the static envelope and the vehicle slides and sinks until its position loop recovers (measured
+# in the closed-loop harness with the shipped feedback-linearization gains: a 0.3-0.6 s step
+# overshoots to 0.24-0.25 rad and the vehicle drops 0.75 m; 1.0 s and slower: no overshoot, 4 mm
+# RMS). The envelope check cannot see this (it is the law's transient, not the reference's demand).
 name: six_dof_tracking
 vehicle: hexarotor_tilted
 end_time: 55.0
