@@ -9,8 +9,10 @@ The trajectory node fits the timeline to 80 % of the rotor envelope at the refer
 rotors have and must be stretched; the stretches are read from ~envelope/stretches. Errors compare
 odometry at t_k with the reference stamped t_k. What is asserted is the figure measured with the
 shipped law plus a stated margin (ASSERT), so a regression fails long before the requirement."""
+import math
 import os
 import sys
+import threading
 import time
 import unittest
 
@@ -19,8 +21,44 @@ import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from flight_test import Recorder, dist, quat_angle, rms  # noqa: E402
+from geometry_msgs.msg import PointStamped  # noqa: E402
 
 PKG = "aerial_phri"
+
+
+class PairRecorder(Recorder):
+    """flight_test's Recorder, but it answers a state only once it holds both the odometry and the
+    reference stamped t_k: the simulator then cannot run ahead of the reference subscription either
+    (at full lockstep speed the trajectory's publisher queue would otherwise overflow towards
+    this slower Python subscriber and drop references)."""
+
+    def __init__(self, ns):
+        self.lock = threading.Lock()
+        self.acked = set()
+        Recorder.__init__(self, ns)
+
+    def ack_if_paired(self, stamp):
+        with self.lock:
+            k = stamp.to_nsec()
+            if k in self.acked or k not in self.odom or k not in self.ref:
+                return
+            self.acked.add(k)
+        ack = PointStamped()
+        ack.header.stamp = stamp
+        self.ack_pub.publish(ack)
+
+    def on_odom(self, m):
+        p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear
+        if not all(math.isfinite(x) for x in (p.x, p.y, p.z)):
+            return
+        with self.lock:
+            self.odom[m.header.stamp.to_nsec()] = (m.header.stamp.to_sec(), (p.x, p.y, p.z),
+                                                   (q.x, q.y, q.z, q.w), (v.x, v.y, v.z))
+        self.ack_if_paired(m.header.stamp)
+
+    def on_ref(self, m):
+        Recorder.on_ref(self, m)
+        self.ack_if_paired(m.header.stamp)
 REQUIREMENT = {"e_rms": 0.02, "e_max": 0.05, "a_rms": 0.03}  # m, m, rad (issue)
 # Asserted: measured at this commit (lockstep, default noise, model 10 % light) plus a margin, so a
 # regression fails long before the requirement. Measured 1.91 mm RMS, 5.80 mm max (at 37.5 s, the
@@ -35,7 +73,7 @@ class SixDofTracking(unittest.TestCase):
         ns = "/" + rospy.get_param("~ns", "hex").strip("/")
         end_time = float(rospy.get_param("~end_time", 55.0))
         t_from = float(rospy.get_param("~score_from", 10.0))
-        rec = Recorder(ns)
+        rec = PairRecorder(ns)
         # The node sets ~envelope/stretches at load, before it answers the first state.
         key = ns + "/trajectory/envelope/stretches"
         wall0 = time.time()
@@ -56,8 +94,9 @@ class SixDofTracking(unittest.TestCase):
         time.sleep(0.5)
         wall = time.time() - wall0
         s = [x for x in rec.samples() if x[0] <= end_time]
-        print("[six_dof_tracking] %.1f s of sim time in %.1f s wall, %d states, %d lockstep "
-              "timeouts" % (end_time, wall, len(s), rec.timeouts))
+        print("[six_dof_tracking] %.1f s of sim time in %.1f s wall, %d states (%d odometry, %d "
+              "references), %d lockstep timeouts" % (end_time, wall, len(s), len(rec.odom),
+                                                     len(rec.ref), rec.timeouts))
         self.assertGreater(len(s), 0.99 * end_time * 500, "states missing from the record")
         self.assertEqual(rec.timeouts, 0)
         w = [x for x in s if x[0] >= t_from]
