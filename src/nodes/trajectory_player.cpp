@@ -103,7 +103,13 @@ void TrajectoryPlayer::fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh) 
     } else if (s.peak > params.share) {
       ++over;
       lines.push_back(line);
-      ROS_WARN("trajectory: envelope exceeded, not stretched (~envelope_stretch or the timeline's envelope_stretch is false): %s", line.c_str());
+      // A timeline that keeps its timing on purpose says so in its file: no warning for that.
+      if (params.stretch)
+        ROS_INFO("trajectory: envelope exceeded, kept (the timeline's envelope_stretch is "
+                 "false): %s", line.c_str());
+      else
+        ROS_WARN("trajectory: envelope exceeded, not stretched (`%s` is false): %s",
+                 pnh.resolveName("envelope_stretch").c_str(), line.c_str());
     } else {
       ROS_DEBUG("trajectory: envelope: %s", line.c_str());
     }

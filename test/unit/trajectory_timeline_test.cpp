@@ -135,6 +135,19 @@ TEST(TimelineValidation, UnknownKeysAndTypesAreNamed) {
                 .find("events[0].action"), std::string::npos);
 }
 
+TEST(TimelineValidation, EnvelopeStretchAndEventNamesParse) {
+  EXPECT_TRUE(parseTimelineYaml(kMinimal).envelope_stretch);  // stretching is the default
+  const Timeline tl = parseTimelineYaml(
+      "end_time: 10\n"
+      "envelope_stretch: false\n"
+      "events:\n"
+      "  - {t: 1.0, duration: 2.0, position: [0, 0, 1], name: climb}\n");
+  EXPECT_FALSE(tl.envelope_stretch);
+  EXPECT_EQ(tl.events[0].name, "climb");
+  EXPECT_EQ(parseError("end_time: 10\nenvelope_stretch: maybe\nevents: []\n"),
+            "`envelope_stretch` must be true or false");
+}
+
 TEST(TimelineValidation, MissingFileIsNamed) {
   try {
     loadTimelineFile("/nonexistent/timeline.yaml");
