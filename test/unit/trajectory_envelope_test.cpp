@@ -81,6 +81,20 @@ TEST(WrenchEnvelope, HexarotorHoldsRollPointTwoWithLittleToSpare) {
   EXPECT_FALSE(hold(roll_max + 1e-4));
 }
 
+TEST(WrenchEnvelope, DeceleratingWhileTiltedIsLimitedToAboutPointTwo) {
+  // DESIGN / the earlier flight_test analysis (static wrench solver): at roll 0.2 the largest
+  // acceleration along -(1, -1)/sqrt(2) is 0.205 m/s^2, at (0.2, -0.2, -0.52) along +x 0.215.
+  const WrenchEnvelope env(test::loadVehicle("hexarotor_tilted"));
+  const double a1 = env.maxAcceleration(rotationFromRollPitchYaw(0.2, 0, 0),
+                                        Eigen::Vector3d(-1, 1, 0).normalized());
+  const double a2 = env.maxAcceleration(rotationFromRollPitchYaw(0.2, -0.2, -0.52),
+                                        Eigen::Vector3d::UnitX());
+  std::printf("at roll 0.2 along -(1,-1)/sqrt2: %.3f m/s^2 (0.205); at (0.2,-0.2,-0.52) along +x: "
+              "%.3f m/s^2 (0.215)\n", a1, a2);
+  EXPECT_NEAR(a1, 0.205, 0.002);
+  EXPECT_NEAR(a2, 0.215, 0.002);
+}
+
 TEST(WrenchEnvelope, OctorotorBisectionMatchesTheExactHoverEnvelope) {
   // n = 8: the bounded least-squares bisection against aerial_phri_info's vertex enumeration.
   const VehicleParams p = test::loadVehicle("octorotor_tilted");
