@@ -40,19 +40,20 @@ def main():
     ap.add_argument('--observer', default='momentum', help='momentum | acceleration | none')
     ap.add_argument('--runs', type=int, default=2)
     ap.add_argument('--port', type=int, default=11721)
+    ap.add_argument('--executors', default='inline,threads')
     args = ap.parse_args()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % args.port)
     estimate = [] if args.observer != 'none' else ['estimate_topic:=wrench/true']
     results = []
     with tempfile.TemporaryDirectory() as tmp:
-        for run in range(args.runs):
-            stats = os.path.join(tmp, 'stats_%d.yaml' % run)
+        for run, executor in [(r, e) for r in range(args.runs) for e in args.executors.split(',')]:
+            stats = os.path.join(tmp, 'stats_%d_%s.yaml' % (run, executor))
             launch = start(['roslaunch', '-p', str(args.port), 'aerial_phri', 'flight.launch',
                             'vehicle:=hexarotor_tilted', 'law:=feedback_linearization', 'timeline:=push_interaction',
                             'ns:=hex', 'report:=false', 'lockstep:=true', 'observer:=%s' % args.observer,
                             'admittance:=true', 'disturbance_feedback:=true', 'model_mass_scale:=0.9',
                             'model_inertia_scale:=0.9', 'stop_after:=%g' % args.sim_time,
-                            'stats_file:=%s' % stats] + estimate, env)
+                            'stats_file:=%s' % stats, 'executor:=' + executor] + estimate, env)
             try:
                 deadline = time.time() + 90 + 5 * args.sim_time
                 while not os.path.exists(stats) and time.time() < deadline and launch.poll() is None:
@@ -69,6 +70,9 @@ def main():
                       (run, r['realtime_factor'], r['ceiling_realtime_factor'], r['answer_latency_median_us'],
                        100 * r['realtime_factor'] / max(r['ceiling_realtime_factor'], 1e-9), r['participants'],
                        r['lockstep_timeouts'], r['physics_us_per_period'], r['build_us_per_period']), flush=True)
+                print('   %s: publish %.1f us, loop thread CPU %.1f us, process CPU %.1f us per period' % (
+                      r.get('executor'), r.get('publish_us_per_period', 0), r.get('loop_thread_cpu_us_per_period', 0),
+                      r.get('process_cpu_us_per_period', 0)), flush=True)
             finally:
                 stop(launch)
     if results:

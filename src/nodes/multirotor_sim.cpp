@@ -3,6 +3,8 @@
 // multirotor_sim_inputs.cpp; messages and statistics: multirotor_sim_messages.cpp.
 #include "multirotor_sim.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <string>
 #include <thread>
@@ -19,9 +21,18 @@ namespace {
 // Inline: the longest the loop blocks on its own queue before it looks at the participant
 // nodelets' queues again (they get messages from other processes, service calls, timers).
 const ros::WallDuration kInlinePoll(0.0005);
+// Inline: the longest the loop waits for roscpp to apply the /clock it just published.
+constexpr double kClockWaitS = 0.05;
+
+double cpuSeconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 }  // namespace
 
 MultirotorSim::MultirotorSim(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
+  own_node_ = ros::this_node::getName();
   nh_.setCallbackQueue(&queue_);
   pnh_.setCallbackQueue(&queue_);
   readParams();
@@ -120,15 +131,20 @@ void MultirotorSim::serviceFor(ros::WallDuration max_wait) {
 }
 
 void MultirotorSim::syncClock(int64_t t) {
-  // roscpp applies our own /clock on its internal thread (use_sim_time), which would cost the
-  // participants run here a wake-up of that thread per period: set the process's clock directly
-  // (the same value the /clock just published carries; the internal thread sets it again later).
-  // If that thread applies an older /clock afterwards (it lagged a whole period), the next call
-  // here puts it right again; a participant that sees it in between waits for the clock, as in
-  // threads mode (multirotor_controller_clock.h), so results do not change.
+  // roscpp applies /clock on its internal thread (use_sim_time); participants run here would wait
+  // for that thread to wake up (multirotor_controller_clock.h). In a period without /clock the
+  // loop sets the process clock itself. In a period with /clock it lets roscpp apply it (one
+  // wake-up of that thread) and waits for it: set here, it would later be set back to that value
+  // by the late internal thread while a later state is being answered.
   if (!ros::Time::isSimTime()) return;
   const ros::Time stamp = ros::Time().fromNSec(static_cast<uint64_t>(t));
   if (ros::Time::now() >= stamp) return;
+  if (clock_published_) {
+    ++clock_waits_;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(kClockWaitS);
+    while (ros::Time::now() < stamp && ros::WallTime::now() < until && ros::ok()) std::this_thread::yield();
+    if (ros::Time::now() >= stamp) return;
+  }
   ros::Time::setNow(stamp);
   ++clock_sets_;
 }
@@ -242,6 +258,8 @@ bool MultirotorSim::run() {
   } release{inline_claimed_};
   if (!waitForParticipants()) return true;
   const ros::WallTime wall_start = ros::WallTime::now();
+  const double thread_cpu_start = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+  const double process_cpu_start = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
   const int64_t t_start = world_->timeNs();
   answer_latency_s_.reserve(1 << 16);
   bool ok = true, finished = false;
@@ -251,7 +269,9 @@ bool MultirotorSim::run() {
     const ros::WallTime build_start = ros::WallTime::now();
     buildState();
     build_s_ += (ros::WallTime::now() - build_start).toSec();
+    const ros::WallTime publish_start = ros::WallTime::now();
     publishState();
+    publish_s_ += (ros::WallTime::now() - publish_start).toSec();
     if (lockstep_ && barrier_.active() > 0) {
       const ros::WallTime published = odom_published_;
       ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s_);
@@ -290,6 +310,8 @@ bool MultirotorSim::run() {
     }
   }
   if (rejected_dirty_) publishRejected();
+  thread_cpu_s_ = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread_cpu_start;
+  process_cpu_s_ = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process_cpu_start;
   if (!ok || finished) writeStats((ros::WallTime::now() - wall_start).toSec());
   return ok;
 }

@@ -65,6 +65,9 @@ namespace aerial_phri {
 
 inline int64_t secondsToNs(double s) { return static_cast<int64_t>(std::llround(s * 1e9)); }
 
+/// Inline executor, all answers from this process: /clock every this many periods (multirotor_sim_messages.cpp).
+constexpr uint64_t kInlineClockEvery = 5;
+
 class MultirotorSim {
  public:
   /// Reads and validates all parameters; throws std::runtime_error naming the parameter.
@@ -168,6 +171,11 @@ class MultirotorSim {
   bool lockstep_ = true;
   bool executor_inline_ = false;  // ~executor asked for inline
   bool inline_claimed_ = false;   // ... and this loop thread holds the process's InlineExecutor
+  // Inline, while every answer came from this process (its participants read the clock we set):
+  // /clock goes out only every kInlineClockEvery periods, for tools and other processes.
+  bool external_answers_ = false;
+  bool clock_published_ = false;  // publishState() sent /clock for the open t_k
+  std::string own_node_;
   double timeout_s_ = 1.0;
   int max_missed_answers_ = 3;
   int64_t command_delay_ns_ = 2000000;
@@ -190,8 +198,13 @@ class MultirotorSim {
   ros::WallTime odom_published_;
   std::vector<double> answer_latency_s_;
   uint64_t periods_ = 0;
-  uint64_t clock_sets_ = 0;  // inline: times the process clock was set to the open t_k
+  uint64_t clock_sets_ = 0;   // inline: periods the loop set the process clock itself
+  uint64_t clock_waits_ = 0;  // inline: periods it waited for roscpp to apply our /clock
   double build_s_ = 0.0, step_s_ = 0.0;  // wall time building state messages / stepping physics
+  double publish_s_ = 0.0;                // wall time publishing them (all subscribers, all transports)
+  // CPU time over the run (load-independent figures): this loop thread (inline: it also runs the
+  // manager's participants) and the whole process.
+  double thread_cpu_s_ = 0.0, process_cpu_s_ = 0.0;
 };
 
 }  // namespace aerial_phri

@@ -34,6 +34,7 @@ int MultirotorSim::checkAnswer(Participant& p, const std::string& publisher, int
   if (stamp_ns == barrier_.stamp()) {
     if (!barrier_.answer(b, stamp_ns)) return 0;  // the same answer again (after a republish)
     p.last_answer_ns = stamp_ns;
+    if (publisher != own_node_) external_answers_ = true;  // it may read /clock: publish each period
     return 1;
   }
   if (stamp_ns == p.last_answer_ns) return 0;  // a late copy of the previous answer

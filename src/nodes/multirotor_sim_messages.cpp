@@ -106,8 +106,12 @@ void MultirotorSim::buildState() {
 }
 
 void MultirotorSim::publishState() {
-  // The clock first, so a participant reading ros::Time::now() sees t_k with the state.
-  clock_pub_.publish(clock_msg_);
+  // The clock first, so a participant reading ros::Time::now() sees t_k with the state. Inline, the
+  // participants of this process read the clock the loop sets (syncClock): while no answer came from
+  // another process, the 6+ TCP subscribers every ROS process has on /clock (nodelet loaders,
+  // rosout, tools) get it at 100 Hz instead of waking up 500 times a second.
+  clock_published_ = !inline_claimed_ || external_answers_ || periods_ % kInlineClockEvery == 0;
+  if (clock_published_) clock_pub_.publish(clock_msg_);
   if (!tf_msg_->transforms.empty()) tf_pub_.publish(tf_msg_);
   for (size_t i = 0; i < io_.size(); ++i) {
     VehicleIo& io = io_[i];
@@ -165,11 +169,14 @@ void MultirotorSim::writeStats(double wall_s) {
     << "\nceiling_realtime_factor: " << (median > 0 ? period_s / median : 0.0)
     << "\nphysics_us_per_period: " << (periods_ ? 1e6 * step_s_ / periods_ : 0.0)
     << "\nbuild_us_per_period: " << (periods_ ? 1e6 * build_s_ / periods_ : 0.0)
+    << "\npublish_us_per_period: " << (periods_ ? 1e6 * publish_s_ / periods_ : 0.0)
+    << "\nloop_thread_cpu_us_per_period: " << (periods_ ? 1e6 * thread_cpu_s_ / periods_ : 0.0)
+    << "\nprocess_cpu_us_per_period: " << (periods_ ? 1e6 * process_cpu_s_ / periods_ : 0.0)
     << "\nlockstep_timeouts: " << timeouts_ << "\nrejected_messages: " << rejected_total_
     << "\nexecutor: " << (inline_claimed_ ? "inline" : "threads")
     << "\ninline_participants: " << (inline_claimed_ ? InlineExecutor::instance().size() : 0)
     << "\ninline_stalls: " << (inline_claimed_ ? InlineExecutor::instance().stalls() : 0)
-    << "\ninline_clock_sets: " << clock_sets_;
+    << "\ninline_clock_sets: " << clock_sets_ << "\ninline_clock_waits: " << clock_waits_;
   const std::string by_topic = rejectedYaml();
   s << "\nrejected_by_topic:" << (by_topic.empty() ? " {}\n" : "\n" + by_topic);
   std::string dropped;
