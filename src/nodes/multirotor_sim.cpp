@@ -141,8 +141,9 @@ void MultirotorSim::syncClock(int64_t t) {
   if (ros::Time::now() >= stamp) return;
   if (clock_published_) {
     ++clock_waits_;
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(kClockWaitS);
+    const ros::WallTime wait_start = ros::WallTime::now(), until = wait_start + ros::WallDuration(kClockWaitS);
     while (ros::Time::now() < stamp && ros::WallTime::now() < until && ros::ok()) std::this_thread::yield();
+    clock_wait_s_ += (ros::WallTime::now() - wait_start).toSec();
     if (ros::Time::now() >= stamp) return;
   }
   ros::Time::setNow(stamp);
@@ -257,6 +258,7 @@ bool MultirotorSim::run() {
     }
   } release{inline_claimed_};
   if (!waitForParticipants()) return true;
+  inline_members_ = inline_claimed_ && InlineExecutor::instance().size() > 0;
   const ros::WallTime wall_start = ros::WallTime::now();
   const double thread_cpu_start = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   const double process_cpu_start = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);

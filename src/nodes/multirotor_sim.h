@@ -174,6 +174,7 @@ class MultirotorSim {
   // Inline, while every answer came from this process (its participants read the clock we set):
   // /clock goes out only every kInlineClockEvery periods, for tools and other processes.
   bool external_answers_ = false;
+  bool inline_members_ = false;  // inline, and participant nodelets of this process joined (run start)
   bool clock_published_ = false;  // publishState() sent /clock for the open t_k
   std::string own_node_;
   double timeout_s_ = 1.0;
@@ -200,6 +201,7 @@ class MultirotorSim {
   uint64_t periods_ = 0;
   uint64_t clock_sets_ = 0;   // inline: periods the loop set the process clock itself
   uint64_t clock_waits_ = 0;  // inline: periods it waited for roscpp to apply our /clock
+  double clock_wait_s_ = 0.0;  // ... and the wall time it waited
   double build_s_ = 0.0, step_s_ = 0.0;  // wall time building state messages / stepping physics
   double publish_s_ = 0.0;                // wall time publishing them (all subscribers, all transports)
   // CPU time over the run (load-independent figures): this loop thread (inline: it also runs the

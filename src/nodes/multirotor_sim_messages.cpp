@@ -110,7 +110,7 @@ void MultirotorSim::publishState() {
   // participants of this process read the clock the loop sets (syncClock): while no answer came from
   // another process, the 6+ TCP subscribers every ROS process has on /clock (nodelet loaders,
   // rosout, tools) get it at 100 Hz instead of waking up 500 times a second.
-  clock_published_ = !inline_claimed_ || external_answers_ || periods_ % kInlineClockEvery == 0;
+  clock_published_ = !inline_members_ || external_answers_ || periods_ % kInlineClockEvery == 0;
   if (clock_published_) clock_pub_.publish(clock_msg_);
   if (!tf_msg_->transforms.empty()) tf_pub_.publish(tf_msg_);
   for (size_t i = 0; i < io_.size(); ++i) {
@@ -176,7 +176,8 @@ void MultirotorSim::writeStats(double wall_s) {
     << "\nexecutor: " << (inline_claimed_ ? "inline" : "threads")
     << "\ninline_participants: " << (inline_claimed_ ? InlineExecutor::instance().size() : 0)
     << "\ninline_stalls: " << (inline_claimed_ ? InlineExecutor::instance().stalls() : 0)
-    << "\ninline_clock_sets: " << clock_sets_ << "\ninline_clock_waits: " << clock_waits_;
+    << "\ninline_clock_sets: " << clock_sets_ << "\ninline_clock_waits: " << clock_waits_
+    << "\ninline_clock_wait_us_per_period: " << (periods_ ? 1e6 * clock_wait_s_ / periods_ : 0.0);
   const std::string by_topic = rejectedYaml();
   s << "\nrejected_by_topic:" << (by_topic.empty() ? " {}\n" : "\n" + by_topic);
   std::string dropped;
