@@ -21,6 +21,19 @@ namespace {
 // Inline: the longest the loop blocks on its own queue before it looks at the participant
 // nodelets' queues again (they get messages from other processes, service calls, timers).
 const ros::WallDuration kInlinePoll(0.0005);
+}  // namespace
+
+}  // namespace aerial_phri
+
+namespace ros {
+// roscpp's queue of its own subscriptions (/clock with use_sim_time), serviced by its internal
+// thread. Exported by libroscpp (src/libros/init.cpp) but not declared in an installed header.
+CallbackQueuePtr getInternalCallbackQueue();
+}  // namespace ros
+
+namespace aerial_phri {
+namespace {
+
 // Inline: the longest the loop waits for roscpp to apply the /clock it just published.
 constexpr double kClockWaitS = 0.05;
 
@@ -133,15 +146,18 @@ void MultirotorSim::serviceFor(ros::WallDuration max_wait) {
 void MultirotorSim::syncClock(int64_t t) {
   // roscpp applies /clock on its internal thread (use_sim_time); participants run here would wait
   // for that thread to wake up (multirotor_controller_clock.h). In a period without /clock the
-  // loop sets the process clock itself. In a period with /clock it lets roscpp apply it (one
-  // wake-up of that thread) and waits for it: set here, it would later be set back to that value
-  // by the late internal thread while a later state is being answered.
+  // loop sets the process clock itself. In a period with /clock it has roscpp's own callback apply
+  // it: set here directly, it would later be set back to that value by the late internal thread
+  // while a later state is being answered.
   if (!ros::Time::isSimTime()) return;
   const ros::Time stamp = ros::Time().fromNSec(static_cast<uint64_t>(t));
   if (ros::Time::now() >= stamp) return;
   if (clock_published_) {
     ++clock_waits_;
     const ros::WallTime wait_start = ros::WallTime::now(), until = wait_start + ros::WallDuration(kClockWaitS);
+    // Apply it here rather than wait for that thread to wake up (it may already have taken it:
+    // then it is applying it now and the wait below is short).
+    ros::getInternalCallbackQueue()->callAvailable();
     while (ros::Time::now() < stamp && ros::WallTime::now() < until && ros::ok()) std::this_thread::yield();
     clock_wait_s_ += (ros::WallTime::now() - wait_start).toSec();
     if (ros::Time::now() >= stamp) return;
