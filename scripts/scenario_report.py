@@ -205,8 +205,9 @@ def main():
                     pushes=pushes, stiffness=stiffness)
         info_pubs.append(rospy.Publisher(ns + "/" + plots.RUN_INFO, String, queue_size=1, latch=True))
         info_pubs[-1].publish(String(data=yaml.safe_dump(info, sort_keys=False)))
-        if pushes and not wait_for_publisher(ns + "/push", wall_timeout):
-            break
+        if pushes and not wait_for_publisher(ns + "/push", 30.0):
+            rospy.logwarn("scenario_report: nobody publishes %s/push after 30 s wall: recording without the "
+                          "scripted pushes" % ns)
         rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
         # The recorder's loader (nodelet load) lives as long as this report; the simulator, which
         # awaits every declared participant before its first step, starts once it is connected.

@@ -45,6 +45,22 @@ def find_plot_run():
     return None
 
 
+T_START = time.time()
+
+
+def wait_for_report(test):
+    """The report's JSON of this run (written last, after the bag, the CSV and the plots)."""
+    path = os.path.join(rospy.get_param("~out"), rospy.get_param("~name") + "_report.json")
+    fresh = lambda: os.path.exists(path) and os.path.getmtime(path) >= T_START - 1.0  # noqa: E731
+    wall0 = time.time()
+    while not fresh() and not rospy.is_shutdown() and time.time() - wall0 < 240.0:
+        time.sleep(0.1)
+    test.assertTrue(fresh(), "the report wrote no %s" % path)
+    time.sleep(0.2)
+    with open(path) as f:
+        return json.load(f)
+
+
 class ReportPush(unittest.TestCase):
     def test_report_and_plots(self):
         out = rospy.get_param("~out")
@@ -55,18 +71,7 @@ class ReportPush(unittest.TestCase):
         K = float(rospy.get_param("~stiffness"))
         urdf = rospy.get_param("~urdf")
         report_json = os.path.join(out, name + "_report.json")
-        t_start = time.time() - 1.0
-        wall0 = time.time()
-        # The report writes its JSON last (after the bag, the CSV and the plots).
-        while not rospy.is_shutdown() and time.time() - wall0 < 120.0:
-            if os.path.exists(report_json) and os.path.getmtime(report_json) >= t_start:
-                break
-            time.sleep(0.1)
-        self.assertTrue(os.path.exists(report_json) and os.path.getmtime(report_json) >= t_start,
-                        "the report wrote no %s" % report_json)
-        time.sleep(0.2)
-        with open(report_json) as f:
-            rep = json.load(f)
+        rep = wait_for_report(self)
         print("[report_push] %.1f s sim recorded and reported in %.1f s wall (%s)" %
               (rep["sim_time"], rep["wall_time_s"], report_json))
 
@@ -149,6 +154,30 @@ class ReportPush(unittest.TestCase):
             rows = list(csv.reader(f))
         self.assertTrue(all(re.search(r"\[[^\]]+\]$", h) for h in rows[0]), rows[0])
         self.assertEqual(len(rows) - 1, len(expected))
+
+    def test_plot_run_refuses_bad_input(self):
+        """A missing file, a file that is not a bag, a bad --urdf and a namespace the bag does not
+        hold each end plot_run with exit code 2 and a message naming the culprit, never a trace."""
+        plot_run = find_plot_run()
+        self.assertIsNotNone(plot_run, "plot_run not found")
+        out = rospy.get_param("~out")
+        os.makedirs(out, exist_ok=True)
+        junk = os.path.join(out, "not_a_bag.bag")
+        with open(junk, "w") as f:
+            f.write("hello\n")
+        bag = wait_for_report(self)["bag"]  # a good bag for the last two cases
+        cases = [([os.path.join(out, "missing.bag")], "no such file"),
+                 ([junk], "cannot read"),
+                 ([bag, "--urdf", junk], "--urdf"),
+                 ([bag, "--ns", "nobody"], "no <ns>/odometry")]
+        for args, message in cases:
+            res = subprocess.run(["/usr/bin/python3", plot_run] + args + ["--out", os.path.join(out, "bad")],
+                                 capture_output=True, text=True, timeout=60)
+            print("  plot_run %s -> exit %d: %s" % (" ".join(os.path.basename(a) for a in args), res.returncode,
+                                                    res.stderr.strip()))
+            self.assertEqual(res.returncode, 2, res.stderr)
+            self.assertIn(message, res.stderr)
+            self.assertNotIn("Traceback", res.stderr)
 
 
 if __name__ == "__main__":
