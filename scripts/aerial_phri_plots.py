@@ -280,8 +280,9 @@ class VehicleRun:
                 parts.append("tau [%s] N m" % ", ".join("%.3g" % x for x in tau))
             # A later push replaces this one (the simulator holds one push at a time).
             spans.append((t0, min(end, t_next), " ".join(parts) + " (%s)" % (frame or "world")))
-        if spans or msgs:
+        if spans or msgs or "pushes" in self.info:  # the report's run info lists every push (maybe none)
             return spans
+        # No push record: where wrench/true is non-zero (this includes ground contact).
         start = None
         for r in self.rows():
             on = math.sqrt(sum(x * x for x in r["true"][:3])) > 1e-6 or \
@@ -477,8 +478,9 @@ def _series(run):
 
 
 def _mark_pushes(ax, spans, label=True):
-    for i, (a, b, _) in enumerate(spans):
-        ax.axvspan(a, b, color="0.85", alpha=0.6, lw=0, label="push" if (label and i == 0) else None, zorder=0)
+    for i, (a, b, what) in enumerate(spans):
+        name = "wrench/true non-zero" if what == "wrench/true" else "push"
+        ax.axvspan(a, b, color="0.85", alpha=0.6, lw=0, label=name if (label and i == 0) else None, zorder=0)
 
 
 def _describe(fig, path):
