@@ -103,25 +103,35 @@ def _skip_header(b):
     return sec * 1000000000 + nsec, 16 + n
 
 
+_FMT = {}  # compiled layouts by (kind, variable lengths): one unpack per message
+
+
+def _layout(key, fmt):
+    st = _FMT.get(key)
+    if st is None:
+        st = _FMT[key] = struct.Struct(fmt)
+    return st
+
+
 def _raw_odometry(b):
-    k, o = _skip_header(b)
-    (n,) = _U32.unpack_from(b, o)
-    o += 4 + n  # child_frame_id
-    pose = struct.unpack_from("<7d", b, o)
-    o += 7 * 8 + 36 * 8  # pose, covariance
-    twist = struct.unpack_from("<6d", b, o)
-    return k, (pose[:3], pose[3:7], twist[:3], twist[3:])
+    (n,) = _U32.unpack_from(b, 12)
+    (n2,) = _U32.unpack_from(b, 16 + n)
+    # seq, stamp, frame_id, child_frame_id, pose (7), covariance (36, skipped), twist (6)
+    v = _layout(("odom", n, n2), "<4xII4x%dx4x%dx7d288x6d" % (n, n2)).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], (v[2:5], v[5:9], v[9:12], v[12:15])
 
 
 def _raw_wrench(b):
-    k, o = _skip_header(b)
-    return k, list(struct.unpack_from("<6d", b, o))
+    (n,) = _U32.unpack_from(b, 12)
+    v = _layout(("wrench", n), "<4xII4x%dx6d" % n).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], list(v[2:8])
 
 
 def _raw_rotor_speeds(b):
-    k, o = _skip_header(b)
-    (n,) = _U32.unpack_from(b, o)
-    return k, list(struct.unpack_from("<%dd" % n, b, o + 4))
+    (n,) = _U32.unpack_from(b, 12)
+    (m,) = _U32.unpack_from(b, 16 + n)
+    v = _layout(("rotors", n, m), "<4xII4x%dx4x%dd" % (n, m)).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], list(v[2:])
 
 
 def _raw_reference(b):
@@ -145,6 +155,10 @@ def _raw_reference(b):
     (nv,) = _U32.unpack_from(b, o)
     vw = struct.unpack_from("<6d", b, o + 4) if nv else (math.nan,) * 6
     return k, (tf[:3], tf[3:7], vw[:3], vw[3:])
+
+
+# header length 38, "conn=" id, "op=" 0x02, "time=" sec/nsec, then the data length
+_MSG_RECORD = struct.Struct("<II5sII3scI5sQI")
 
 
 def _record_header(buf, o, n):
@@ -181,6 +195,20 @@ def iter_bag_messages(path, topics=None):
             o += 4 + dl
 
     def messages(buf, o, end):
+        # Message data records as rosbag writes them (header fields conn, op, time in this
+        # order): one unpack each; anything else through the general record parser.
+        while o + _MSG_RECORD.size <= end:
+            f = _MSG_RECORD.unpack_from(buf, o)
+            if not (f[0] == 38 and f[2] == b"conn=" and f[5] == b"op=" and f[6] == b"\x02" and f[8] == b"time="):
+                break
+            d = o + _MSG_RECORD.size
+            tt = conns.get(f[3])
+            if tt is not None and (wanted is None or tt[0] in wanted):
+                yield tt[0], tt[1], buf[d:d + f[10]]
+            o = d + f[10]
+        else:
+            if o >= end:
+                return
         for h, d, dl in records(buf, o, end):
             op = h.get(b"op")
             if op == b"\x07":  # connection: its type is in the data, a header of its own
@@ -192,6 +220,9 @@ def iter_bag_messages(path, topics=None):
                 topic, typ = conns.get(c, (None, None))
                 if topic is not None and (wanted is None or topic in wanted):
                     yield topic, typ, buf[d:d + dl]
+            if op == b"\x07":  # back to the fast path after a connection record
+                yield from messages(buf, d + dl, end)
+                return
 
     for h, d, dl in records(data, 13, len(data)):
         op = h.get(b"op")
