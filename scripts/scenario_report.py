@@ -192,6 +192,10 @@ def main():
     done = {}
     subs = [rospy.Subscriber(ns + "/recorder/done", String, lambda m, ns=ns: done.__setitem__(ns, m.data))
             for ns in namespaces]
+    # The nodelet loader itself, not `rosrun` (a shell and a Python process more at start-up).
+    import roslib.packages
+    found = roslib.packages.find_node("nodelet", "nodelet")
+    nodelet_bin = found[0] if found else "nodelet"
     loaders = []
     info_pubs = []
     for ns in namespaces:
@@ -211,8 +215,8 @@ def main():
         rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
         # The recorder's loader (nodelet load) lives as long as this report; the simulator, which
         # awaits every declared participant before its first step, starts once it is connected.
-        loaders.append(subprocess.Popen(["rosrun", "nodelet", "nodelet", "load", "aerial_phri/lockstep_recorder",
-                                         manager, "__name:=recorder", "__ns:=" + ns]))
+        loaders.append(subprocess.Popen([nodelet_bin, "load", "aerial_phri/lockstep_recorder", manager,
+                                         "__name:=recorder", "__ns:=" + ns]))
     wall0 = time.time()
     while not rospy.is_shutdown() and len(done) < len(namespaces) and time.time() - wall0 < wall_timeout:
         if any(p.poll() is not None for p in loaders):
@@ -252,12 +256,13 @@ def main():
     if entries:
         plots.write_manifest(entries, os.path.join(out_dir, "%s_manifest.json" % title.replace(" ", "_")))
     sys.stdout.flush()
+    # The bag is closed: the loaders need no clean unload (the launch ends the manager anyway).
     for p in loaders:
         if p.poll() is None:
             p.send_signal(signal.SIGINT)
     for p in loaders:
         try:
-            p.wait(timeout=5.0)
+            p.wait(timeout=1.0)
         except subprocess.TimeoutExpired:
             p.kill()
     del subs
