@@ -107,7 +107,7 @@
       settle_after: 8.0
       output_dir: $(arg output_dir)
       title: quad_vs_hex
-      lockstep_ack: $(arg recorder)
+      await_push: true
       manager: /$(arg manager)
     </rosparam>
   </node>

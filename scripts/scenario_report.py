@@ -9,7 +9,8 @@ recorder:=true) that writes odometry, references, wrenches, rotor speeds and pus
 the loop, so the run goes at full lockstep speed and loses nothing. The recorder is loaded only
 once the scripted person (a publisher on <ns>/push, when ~pushes is not empty) is up: the
 simulator does not step before every participant is connected, so every push is sent before the
-run starts however fast it then goes. Then it reads the bag (every topic joined to the odometry by
+run starts however fast it then goes (~await_push: true to wait for it without ~pushes). Then
+it reads the bag (every topic joined to the odometry by
 its header stamp, the lockstep contract; the run info, URDF, pushes and stiffness, it published
 latched on <ns>/run_info and the recorder wrote to the bag too), prints the report, writes
 <ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (mark it
@@ -20,6 +21,7 @@ are scored from then on), ~output_dir (relative: to the directory roslaunch was 
 printed paths are absolute), ~title, ~pushes (the push_script list, to score each push),
 ~admittance (optional: the admittance YAML, for its stiffness K), ~compliant (bool, how the run
 was flown; printed), ~manager (the simulator's nodelet manager, default /flight_manager),
+~await_push (default: ~pushes not empty; wait up to 30 s wall for a publisher on <ns>/push),
 ~urdf (the vehicle's URDF, default <ns>/controller/urdf), ~wall_timeout (s, default 600: give up
 waiting for the bag).
 
@@ -181,6 +183,7 @@ def main():
     if rospy.has_param("~compliant"):
         mode = "admittance compliant" if rospy.get_param("~compliant") else "admittance stiff"
     manager = rospy.get_param("~manager", "/flight_manager")
+    await_push = bool(rospy.get_param("~await_push", bool(pushes)))
     wall_timeout = float(rospy.get_param("~wall_timeout", 600.0))
     if not (math.isfinite(duration) and duration > 0):
         rospy.logfatal("scenario_report: `%s` must be > 0 s" % rospy.resolve_name("~duration"))
@@ -206,10 +209,12 @@ def main():
         except OSError:
             urdf_text = ""
         info = dict(urdf=urdf_path, urdf_text=urdf_text, title=title, mode=mode, settle_after=settle,
-                    pushes=pushes, stiffness=stiffness)
+                    stiffness=stiffness)
+        if pushes:  # else the plots shade where wrench/true is non-zero
+            info["pushes"] = pushes
         info_pubs.append(rospy.Publisher(ns + "/" + plots.RUN_INFO, String, queue_size=1, latch=True))
         info_pubs[-1].publish(String(data=yaml.safe_dump(info, sort_keys=False)))
-        if pushes and not wait_for_publisher(ns + "/push", 30.0):
+        if await_push and not wait_for_publisher(ns + "/push", 30.0):
             rospy.logwarn("scenario_report: nobody publishes %s/push after 30 s wall: recording without the "
                           "scripted pushes" % ns)
         rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
