@@ -11,7 +11,6 @@ the scripted pushes, the admittance stiffness, the title) that its recorder writ
 `plot_run BAG` needs nothing else; without it, `--urdf` gives the rotor limits and the push topic
 or wrench/true the pushes."""
 import bisect
-import csv
 import json
 import math
 import os
@@ -263,7 +262,7 @@ class VehicleRun:
             s.finish()
 
     def rows(self):
-        """One row per odometry stamp: t, p, q, v_W, w_B, nom, shp (references: p, q, v_W, w_W),
+        """One row per odometry stamp: t, p, q, v_B, w_B (odometry twist, body), nom, shp (references: p, q, v_W, w_W),
         true, est (body wrench; est NaN without an estimate), cmd, meas (rad/s)."""
         if self._rows is not None:
             return self._rows
@@ -276,7 +275,7 @@ class VehicleRun:
             nom = self.nominal.at(k, hold)
             # The controller flies reference/nominal when no admittance runs.
             shp = self.shaped.at(k, nom) if self.shaped.keys else nom
-            out.append(dict(t=k * 1e-9, p=p, q=q, v_W=rotate(q, v_B), w_B=w_B, nom=nom, shp=shp,
+            out.append(dict(t=k * 1e-9, p=p, q=q, v_B=v_B, w_B=w_B, nom=nom, shp=shp,
                             true=self.true.at(k, [0.0] * 6),
                             est=self.estimate.at(k, nan6) if have_est else nan6,
                             cmd=self.command.at(k, None), meas=self.measured.at(k, None)))
@@ -400,17 +399,14 @@ def write_csv(run, path):
     head += ["%s [N]" % c for c in ("fx_B_est", "fy_B_est", "fz_B_est")]
     head += ["%s [N m]" % c for c in ("tx_B_est", "ty_B_est", "tz_B_est")]
     head += ["omega_cmd_%d [rad/s]" % i for i in range(n_rot)] + ["omega_meas_%d [rad/s]" % i for i in range(n_rot)]
+    import numpy as np
+    a = _series(run)
+    t = a["t"].reshape(-1, 1)
+    cols = np.hstack([a["p"], a["nom_p"], a["shp_p"], a["rpy"], a["nom_rpy"], a["shp_rpy"], a["ang_nom"].reshape(-1, 1),
+                      a["v_W"], a["w_B"], a["true"], a["est"], a["cmd"][:, :n_rot], a["meas"][:, :n_rot]])
     with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(head)
-        for r in rows:
-            cmd = (r["cmd"] or []) + [math.nan] * (n_rot - len(r["cmd"] or []))
-            meas = (r["meas"] or []) + [math.nan] * (n_rot - len(r["meas"] or []))
-            w.writerow(["%.4f" % r["t"]] + ["%.6g" % v for v in
-                       list(r["p"]) + list(r["nom"][0]) + list(r["shp"][0]) + list(quat_to_rpy(r["q"])) +
-                       list(quat_to_rpy(r["nom"][1])) + list(quat_to_rpy(r["shp"][1])) +
-                       [quat_angle(r["q"], r["nom"][1])] + list(r["v_W"]) + list(r["w_B"]) +
-                       list(r["true"]) + list(r["est"]) + cmd[:n_rot] + meas[:n_rot]])
+        f.write(",".join(head) + "\n")
+        np.savetxt(f, np.hstack([t, cols]), fmt=["%.4f"] + ["%.6g"] * cols.shape[1], delimiter=",")
     return path
 
 
@@ -492,7 +488,7 @@ def _series(run):
     a["shp_p"] = np.array([r["shp"][0] for r in rows]).reshape(-1, 3)
     q_shp = np.array([r["shp"][1] for r in rows]).reshape(-1, 4)
     a["rpy"], a["nom_rpy"], a["shp_rpy"] = _np_rpy(q), _np_rpy(q_nom), _np_rpy(q_shp)
-    a["v_W"] = np.array([r["v_W"] for r in rows]).reshape(-1, 3)
+    a["v_W"] = _np_rotate(q, np.array([r["v_B"] for r in rows]).reshape(-1, 3))  # twist is in the body frame
     a["w_B"] = np.array([r["w_B"] for r in rows]).reshape(-1, 3)
     a["v_ref"] = np.array([r["shp"][2] for r in rows]).reshape(-1, 3)
     a["w_ref_B"] = _np_rotate(q_shp, np.array([r["shp"][3] for r in rows]).reshape(-1, 3), inverse=True)
@@ -674,7 +670,7 @@ def write_figures(run, out_dir, name, title, dpi=90):
     import multiprocessing
     os.makedirs(out_dir, exist_ok=True)
     csv_path = os.path.join(out_dir, name + ".csv")
-    run.rows()
+    _series(run)  # before the fork: both processes use it
     writer = None
     if "fork" in multiprocessing.get_all_start_methods():
         writer = multiprocessing.get_context("fork").Process(target=write_csv, args=(run, csv_path))

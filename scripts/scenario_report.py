@@ -223,6 +223,11 @@ def main():
         loaders.append(subprocess.Popen([nodelet_bin, "load", "aerial_phri/lockstep_recorder", manager,
                                          "__name:=recorder", "__ns:=" + ns]))
     wall0 = time.time()
+    try:  # while the run goes: the plotting libraries take a second or two to import
+        import numpy  # noqa: F401
+        plots._pyplot()
+    except ImportError:
+        pass
     while not rospy.is_shutdown() and len(done) < len(namespaces) and time.time() - wall0 < wall_timeout:
         if any(p.poll() is not None for p in loaders):
             break
