@@ -188,7 +188,14 @@ def main():
     if not (math.isfinite(duration) and duration > 0):
         rospy.logfatal("scenario_report: `%s` must be > 0 s" % rospy.resolve_name("~duration"))
         sys.exit(2)
-    os.makedirs(out_dir, exist_ok=True)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        if not os.access(out_dir, os.W_OK):
+            raise OSError("not writable")
+    except OSError as err:
+        rospy.logfatal("scenario_report: `%s` = '%s' cannot hold the bag and the plots: %s" %
+                       (rospy.resolve_name("~output_dir"), out_dir, err))
+        sys.exit(2)
     name = {ns: "%s_%s" % (ns.strip("/"), title.replace(" ", "_")) for ns in namespaces}
     bags = {ns: os.path.join(out_dir, name[ns] + ".bag") for ns in namespaces}
 
