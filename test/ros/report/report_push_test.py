@@ -72,7 +72,7 @@ class ReportPush(unittest.TestCase):
         urdf = rospy.get_param("~urdf")
         report_json = os.path.join(out, name + "_report.json")
         rep = wait_for_report(self)
-        print("[report_push] %.1f s sim recorded and reported in %.1f s wall (%s)" %
+        print("[report_push] %.1f s sim recorded in %.1f s wall by the C++ recorder (%s)" %
               (rep["sim_time"], rep["wall_time_s"], report_json))
 
         # Every state once: t_0 ... t_N at the control period (the recorder closes at duration).
