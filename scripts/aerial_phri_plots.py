@@ -11,7 +11,6 @@ the scripted pushes, the admittance stiffness, the title) that its recorder writ
 `plot_run BAG` needs nothing else; without it, `--urdf` gives the rotor limits and the push topic
 or wrench/true the pushes."""
 import bisect
-import csv
 import json
 import math
 import os
@@ -103,25 +102,35 @@ def _skip_header(b):
     return sec * 1000000000 + nsec, 16 + n
 
 
+_FMT = {}  # compiled layouts by (kind, variable lengths): one unpack per message
+
+
+def _layout(key, fmt):
+    st = _FMT.get(key)
+    if st is None:
+        st = _FMT[key] = struct.Struct(fmt)
+    return st
+
+
 def _raw_odometry(b):
-    k, o = _skip_header(b)
-    (n,) = _U32.unpack_from(b, o)
-    o += 4 + n  # child_frame_id
-    pose = struct.unpack_from("<7d", b, o)
-    o += 7 * 8 + 36 * 8  # pose, covariance
-    twist = struct.unpack_from("<6d", b, o)
-    return k, (pose[:3], pose[3:7], twist[:3], twist[3:])
+    (n,) = _U32.unpack_from(b, 12)
+    (n2,) = _U32.unpack_from(b, 16 + n)
+    # seq, stamp, frame_id, child_frame_id, pose (7), covariance (36, skipped), twist (6)
+    v = _layout(("odom", n, n2), "<4xII4x%dx4x%dx7d288x6d" % (n, n2)).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], (v[2:5], v[5:9], v[9:12], v[12:15])
 
 
 def _raw_wrench(b):
-    k, o = _skip_header(b)
-    return k, list(struct.unpack_from("<6d", b, o))
+    (n,) = _U32.unpack_from(b, 12)
+    v = _layout(("wrench", n), "<4xII4x%dx6d" % n).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], list(v[2:8])
 
 
 def _raw_rotor_speeds(b):
-    k, o = _skip_header(b)
-    (n,) = _U32.unpack_from(b, o)
-    return k, list(struct.unpack_from("<%dd" % n, b, o + 4))
+    (n,) = _U32.unpack_from(b, 12)
+    (m,) = _U32.unpack_from(b, 16 + n)
+    v = _layout(("rotors", n, m), "<4xII4x%dx4x%dd" % (n, m)).unpack_from(b, 0)
+    return v[0] * 1000000000 + v[1], list(v[2:])
 
 
 def _raw_reference(b):
@@ -145,6 +154,10 @@ def _raw_reference(b):
     (nv,) = _U32.unpack_from(b, o)
     vw = struct.unpack_from("<6d", b, o + 4) if nv else (math.nan,) * 6
     return k, (tf[:3], tf[3:7], vw[:3], vw[3:])
+
+
+# header length 38, "conn=" id, "op=" 0x02, "time=" sec/nsec, then the data length
+_MSG_RECORD = struct.Struct("<II5sII3scI5sQI")
 
 
 def _record_header(buf, o, n):
@@ -181,6 +194,20 @@ def iter_bag_messages(path, topics=None):
             o += 4 + dl
 
     def messages(buf, o, end):
+        # Message data records as rosbag writes them (header fields conn, op, time in this
+        # order): one unpack each; anything else through the general record parser.
+        while o + _MSG_RECORD.size <= end:
+            f = _MSG_RECORD.unpack_from(buf, o)
+            if not (f[0] == 38 and f[2] == b"conn=" and f[5] == b"op=" and f[6] == b"\x02" and f[8] == b"time="):
+                break
+            d = o + _MSG_RECORD.size
+            tt = conns.get(f[3])
+            if tt is not None and (wanted is None or tt[0] in wanted):
+                yield tt[0], tt[1], buf[d:d + f[10]]
+            o = d + f[10]
+        else:
+            if o >= end:
+                return
         for h, d, dl in records(buf, o, end):
             op = h.get(b"op")
             if op == b"\x07":  # connection: its type is in the data, a header of its own
@@ -192,6 +219,9 @@ def iter_bag_messages(path, topics=None):
                 topic, typ = conns.get(c, (None, None))
                 if topic is not None and (wanted is None or topic in wanted):
                     yield topic, typ, buf[d:d + dl]
+            if op == b"\x07":  # back to the fast path after a connection record
+                yield from messages(buf, d + dl, end)
+                return
 
     for h, d, dl in records(data, 13, len(data)):
         op = h.get(b"op")
@@ -232,7 +262,7 @@ class VehicleRun:
             s.finish()
 
     def rows(self):
-        """One row per odometry stamp: t, p, q, v_W, w_B, nom, shp (references: p, q, v_W, w_W),
+        """One row per odometry stamp: t, p, q, v_B, w_B (odometry twist, body), nom, shp (references: p, q, v_W, w_W),
         true, est (body wrench; est NaN without an estimate), cmd, meas (rad/s)."""
         if self._rows is not None:
             return self._rows
@@ -245,7 +275,7 @@ class VehicleRun:
             nom = self.nominal.at(k, hold)
             # The controller flies reference/nominal when no admittance runs.
             shp = self.shaped.at(k, nom) if self.shaped.keys else nom
-            out.append(dict(t=k * 1e-9, p=p, q=q, v_W=rotate(q, v_B), w_B=w_B, nom=nom, shp=shp,
+            out.append(dict(t=k * 1e-9, p=p, q=q, v_B=v_B, w_B=w_B, nom=nom, shp=shp,
                             true=self.true.at(k, [0.0] * 6),
                             est=self.estimate.at(k, nan6) if have_est else nan6,
                             cmd=self.command.at(k, None), meas=self.measured.at(k, None)))
@@ -280,8 +310,9 @@ class VehicleRun:
                 parts.append("tau [%s] N m" % ", ".join("%.3g" % x for x in tau))
             # A later push replaces this one (the simulator holds one push at a time).
             spans.append((t0, min(end, t_next), " ".join(parts) + " (%s)" % (frame or "world")))
-        if spans or msgs:
+        if spans or msgs or "pushes" in self.info:  # the report's run info lists every push (maybe none)
             return spans
+        # No push record: where wrench/true is non-zero (this includes ground contact).
         start = None
         for r in self.rows():
             on = math.sqrt(sum(x * x for x in r["true"][:3])) > 1e-6 or \
@@ -368,17 +399,14 @@ def write_csv(run, path):
     head += ["%s [N]" % c for c in ("fx_B_est", "fy_B_est", "fz_B_est")]
     head += ["%s [N m]" % c for c in ("tx_B_est", "ty_B_est", "tz_B_est")]
     head += ["omega_cmd_%d [rad/s]" % i for i in range(n_rot)] + ["omega_meas_%d [rad/s]" % i for i in range(n_rot)]
+    import numpy as np
+    a = _series(run)
+    t = a["t"].reshape(-1, 1)
+    cols = np.hstack([a["p"], a["nom_p"], a["shp_p"], a["rpy"], a["nom_rpy"], a["shp_rpy"], a["ang_nom"].reshape(-1, 1),
+                      a["v_W"], a["w_B"], a["true"], a["est"], a["cmd"][:, :n_rot], a["meas"][:, :n_rot]])
     with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(head)
-        for r in rows:
-            cmd = (r["cmd"] or []) + [math.nan] * (n_rot - len(r["cmd"] or []))
-            meas = (r["meas"] or []) + [math.nan] * (n_rot - len(r["meas"] or []))
-            w.writerow(["%.4f" % r["t"]] + ["%.6g" % v for v in
-                       list(r["p"]) + list(r["nom"][0]) + list(r["shp"][0]) + list(quat_to_rpy(r["q"])) +
-                       list(quat_to_rpy(r["nom"][1])) + list(quat_to_rpy(r["shp"][1])) +
-                       [quat_angle(r["q"], r["nom"][1])] + list(r["v_W"]) + list(r["w_B"]) +
-                       list(r["true"]) + list(r["est"]) + cmd[:n_rot] + meas[:n_rot]])
+        f.write(",".join(head) + "\n")
+        np.savetxt(f, np.hstack([t, cols]), fmt=["%.4f"] + ["%.6g"] * cols.shape[1], delimiter=",")
     return path
 
 
@@ -460,7 +488,7 @@ def _series(run):
     a["shp_p"] = np.array([r["shp"][0] for r in rows]).reshape(-1, 3)
     q_shp = np.array([r["shp"][1] for r in rows]).reshape(-1, 4)
     a["rpy"], a["nom_rpy"], a["shp_rpy"] = _np_rpy(q), _np_rpy(q_nom), _np_rpy(q_shp)
-    a["v_W"] = np.array([r["v_W"] for r in rows]).reshape(-1, 3)
+    a["v_W"] = _np_rotate(q, np.array([r["v_B"] for r in rows]).reshape(-1, 3))  # twist is in the body frame
     a["w_B"] = np.array([r["w_B"] for r in rows]).reshape(-1, 3)
     a["v_ref"] = np.array([r["shp"][2] for r in rows]).reshape(-1, 3)
     a["w_ref_B"] = _np_rotate(q_shp, np.array([r["shp"][3] for r in rows]).reshape(-1, 3), inverse=True)
@@ -477,8 +505,9 @@ def _series(run):
 
 
 def _mark_pushes(ax, spans, label=True):
-    for i, (a, b, _) in enumerate(spans):
-        ax.axvspan(a, b, color="0.85", alpha=0.6, lw=0, label="push" if (label and i == 0) else None, zorder=0)
+    for i, (a, b, what) in enumerate(spans):
+        name = "wrench/true non-zero" if what == "wrench/true" else "push"
+        ax.axvspan(a, b, color="0.85", alpha=0.6, lw=0, label=name if (label and i == 0) else None, zorder=0)
 
 
 def _describe(fig, path):
@@ -641,7 +670,7 @@ def write_figures(run, out_dir, name, title, dpi=90):
     import multiprocessing
     os.makedirs(out_dir, exist_ok=True)
     csv_path = os.path.join(out_dir, name + ".csv")
-    run.rows()
+    _series(run)  # before the fork: both processes use it
     writer = None
     if "fork" in multiprocessing.get_all_start_methods():
         writer = multiprocessing.get_context("fork").Process(target=write_csv, args=(run, csv_path))

@@ -61,7 +61,7 @@ TEST(Timeline, ShippedSixDofTrackingMatchesTheIssue) {
   EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, -0.2, -0.52), gen.sample(36).R_W_B), 1e-9);
   EXPECT_LT(geodesicAngle(Eigen::Matrix3d::Identity(), gen.sample(45).R_W_B), 1e-9);
   EXPECT_LT((gen.sample(50).p_W - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
-  EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, 0, 0), gen.sample(16).R_W_B), 1e-9);
+  EXPECT_LT(geodesicAngle(rotationFromRollPitchYaw(0.2, 0, 0), gen.sample(17).R_W_B), 1e-9);  // 15-16.5 s
   // Jerk and snap of the 2 m move over 5 s (the geometric law's feedforward): at its midpoint
   // jerk -30 d / T^3 and snap 0; at rest after it both zero.
   EXPECT_NEAR(gen.sample(32.5).jerk_W.x(), -30.0 * -2.0 / 125.0, 1e-12);  // m/s^3
@@ -133,6 +133,19 @@ TEST(TimelineValidation, UnknownKeysAndTypesAreNamed) {
                 .find("events[0].position"), std::string::npos);
   EXPECT_NE(parseError("end_time: 10\nevents:\n  - {t: 1, action: fly}\n")
                 .find("events[0].action"), std::string::npos);
+}
+
+TEST(TimelineValidation, EnvelopeStretchAndEventNamesParse) {
+  EXPECT_TRUE(parseTimelineYaml(kMinimal).envelope_stretch);  // stretching is the default
+  const Timeline tl = parseTimelineYaml(
+      "end_time: 10\n"
+      "envelope_stretch: false\n"
+      "events:\n"
+      "  - {t: 1.0, duration: 2.0, position: [0, 0, 1], name: climb}\n");
+  EXPECT_FALSE(tl.envelope_stretch);
+  EXPECT_EQ(tl.events[0].name, "climb");
+  EXPECT_EQ(parseError("end_time: 10\nenvelope_stretch: maybe\nevents: []\n"),
+            "`envelope_stretch` must be true or false");
 }
 
 TEST(TimelineValidation, MissingFileIsNamed) {
