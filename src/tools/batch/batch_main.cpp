@@ -43,7 +43,7 @@ const char* kUsage =
     "  --hover BOOL           start hovering at 1 m, armed, timeline a hold (sweep: true)\n"
     "  --tare-at S            call the observer's tare at S s (sweep: 2.5; run: never)\n"
     "  --envelope-fit BOOL    fit the timeline to the rotor envelope as the trajectory player does\n"
-    "                         when it has a URDF (flight.launch rviz:=true); default false\n"
+    "                         (flight.launch gives it the URDF): true; --envelope-share X (0.8)\n"
     "sweep options (each run samples uniformly in MIN:MAX from its own seed, so results do not\n"
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
@@ -215,6 +215,7 @@ int main(int argc, char** argv) {
       else if (key == "--hover") so.start_hovering = parseBool(v, key);
       else if (key == "--tare-at") so.tare_at = parseDouble(v, key);
       else if (key == "--envelope-fit") so.envelope_fit = parseBool(v, key);
+      else if (key == "--envelope-share") so.envelope_share = parseDouble(v, key);
       else if (key == "--trace" && !is_sweep) trace_path = v;
       else if (key == "--model-scale") {
         ranges.model_scale = parseRange(v, key);

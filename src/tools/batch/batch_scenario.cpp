@@ -229,11 +229,15 @@ Scenario loadScenario(const ScenarioOptions& o) {
   }
   const std::string err = s.timeline.validate();
   if (!err.empty()) fail("timeline: " + err);
-  if (o.envelope_fit) {  // TrajectoryPlayer::fitToEnvelope with its default parameters
+  if (o.envelope_fit) {  // TrajectoryPlayer::fitToEnvelope
+    EnvelopeStretchParams ep;
+    ep.share = o.envelope_share;
+    const std::string bad = ep.validate();
+    if (!bad.empty()) fail(bad);
     const WrenchEnvelope envelope(s.vehicle);
     if (envelope.fullyActuated()) {
       try {
-        s.timeline = EnvelopeStretcher(envelope, EnvelopeStretchParams()).fit(s.timeline);
+        s.timeline = EnvelopeStretcher(envelope, ep).fit(s.timeline);
       } catch (const TimelineError& e) {
         fail(std::string("timeline: ") + e.what());
       }

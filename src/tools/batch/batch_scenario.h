@@ -52,9 +52,10 @@ struct ScenarioOptions {
   bool start_hovering = false;
   double hover_height = 1.0;
   double tare_at = -1.0;                   ///< s: `tare` service call at the first state >= this; < 0: none
-  /// The trajectory player fits the timeline to the rotor envelope when it gets a URDF (~urdf or
-  /// robot_description, e.g. flight.launch rviz:=true); flight.launch's default gives it none.
-  bool envelope_fit = false;
+  /// The trajectory player fits the timeline to the rotor envelope of a fully-actuated vehicle
+  /// (flight.launch gives it the URDF; ~envelope_share, flight.launch envelope_share).
+  bool envelope_fit = true;
+  double envelope_share = 0.8;
 };
 
 struct Scenario {
