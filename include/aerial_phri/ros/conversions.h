@@ -4,7 +4,7 @@
  * @brief Message <-> Eigen/core conversions shared by every node (the only place that knows both).
  *
  * Frames (docs/conventions.md): odometry pose in `world` (ENU), twist in the child frame `<ns>/base_link`
- * (FLU); every wrench/* message is the wrench acting on the vehicle at the CoM in base_link.
+ * (FLU); every `wrench/...` message is the wrench acting on the vehicle at the CoM in base_link.
  * Units SI, rotor speeds rad/s by rotor index.
  */
 #include <string>
