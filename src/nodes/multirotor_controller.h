@@ -154,6 +154,18 @@ class MultirotorController {
   std::deque<HapticWrench> haptic_wrenches_;  // newest last
   Input haptic_in_;
   bool haptic_engaged_ = false, haptic_stale_ = false;
+  // Is the hand holding? The accelerometer feels the hand's reaction (multirotor_controller_haptic.cpp).
+  void onHapticImu(const sensor_msgs::ImuConstPtr& msg);
+  ros::Subscriber haptic_imu_sub_;
+  std::deque<std::pair<ros::Time, Eigen::Vector3d>> haptic_imu_;  // specific force, m/s^2, body
+  bool haptic_held_ = true, have_hand_force_ = false;
+  Eigen::Vector3d hand_force_B_ = Eigen::Vector3d::Zero();     // N, on the vehicle, low-passed
+  Eigen::Vector3d last_rendered_B_ = Eigen::Vector3d::Zero();  // N, force asked of the rotors last step
+  Eigen::Vector3d haptic_hold_p_W_ = Eigen::Vector3d::Zero();  // released: hover here, level
+  double haptic_hold_yaw_ = 0.0;
+  ros::Time haptic_imu_stamp_;  // the IMU sample the hand force estimate last used
+  Eigen::Vector3d rotor_force_lag_B_ = Eigen::Vector3d::Zero();  // N: the law's force through the motor lag
+  ros::Time haptic_release_stamp_;  // last take-hold / let-go (no change within kHapticDwell)
   ros::Publisher command_pub_, status_pub_, attitude_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer watchdog_;

@@ -11,8 +11,13 @@
 //    fed to the law as a compensation wrench (the law's own weight model carries the vehicle);
 //    a quadrotor renders only the components of renderedMask() (published, latched, on
 //    haptic/rendered_mask, and named in a warning at start-up).
-// A stale (> ~haptic_timeout), non-finite, absurd (> ~haptic/max_force, max_torque) or
+// The hand may let go: the accelerometer then no longer feels the hand's reaction to the rendered
+// force (< 30 %, ~haptic_release_force, ~haptic_release_filter); the controller renders nothing and
+// hovers, level, where it was let go, until a hand pushes against it as the environment would.
+// A stale (> ~haptic_timeout), non-finite, absurd (> ~haptic_max_force, max_torque) or
 // foreign-frame wrench renders zero with a throttled warning naming the field.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -28,25 +33,26 @@ namespace aerial_phri {
 
 namespace {
 constexpr size_t kHapticDepth = 8;  // periods kept to pick "stamped before t_k"
+constexpr double kHapticDwell = 0.5;  // s: after taking hold or letting go, no change for this long
 }  // namespace
 
 void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
   HapticRendererParams hp;
   hp.fully_actuated = !law_->isUnderactuated();
   std::vector<double> point;
-  if (pnh.getParam("haptic/handle_point", point)) {
+  if (pnh.getParam("haptic_handle_point", point)) {
     if (point.size() != 3)
-      throw std::runtime_error("`" + pnh.resolveName("haptic/handle_point") +
+      throw std::runtime_error("`" + pnh.resolveName("haptic_handle_point") +
                                "` must be a list of 3 numbers (m, body frame, from the CoM)");
     hp.handle_point_B = Eigen::Vector3d(point[0], point[1], point[2]);
   }
   std::string lateral = "force";
-  pnh.param<std::string>("haptic/quad_lateral", lateral, lateral);
+  pnh.param<std::string>("haptic_quad_lateral", lateral, lateral);
   if (!hp.setQuadLateral(lateral))
-    throw std::runtime_error("`" + pnh.resolveName("haptic/quad_lateral") + "` must be force or moment, got '" +
+    throw std::runtime_error("`" + pnh.resolveName("haptic_quad_lateral") + "` must be force or moment, got '" +
                              lateral + "'");
-  pnh.param("haptic/max_force", hp.max_force, hp.max_force);
-  pnh.param("haptic/max_torque", hp.max_torque, hp.max_torque);
+  pnh.param("haptic_max_force", hp.max_force, hp.max_force);
+  pnh.param("haptic_max_torque", hp.max_torque, hp.max_torque);
   const std::string e = hp.validate();
   if (!e.empty()) throw std::runtime_error("`" + pnh.resolveName("") + "/" + e.substr(1));
   haptic_.reset(new HapticRenderer(hp));
@@ -56,6 +62,8 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
   haptic_in_.timeout = params_.haptic_timeout;
   haptic_sub_ = nh_.subscribe(topics::kHapticWrenchDesired, 10, &MultirotorController::onHapticWrench, this,
                               ros::TransportHints().tcpNoDelay());
+  haptic_imu_sub_ = nh_.subscribe(topics::kImu, 10, &MultirotorController::onHapticImu, this,
+                                  ros::TransportHints().tcpNoDelay());
 
   // Which components the hand will feel, latched (YAML: f_x: true, ...).
   haptic_mask_pub_ = nh_.advertise<std_msgs::String>(topics::kHapticRenderedMask, 1, true);
@@ -74,7 +82,7 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
     ROS_WARN("multirotor_controller: haptic: %s is underactuated (thrust along body z only): %s of %s are NOT "
              "rendered (`%s` = %s; seed 001 pseudostatics: f_x OR m_y, f_y OR m_x)", law_->name().c_str(),
              haptic_->unrenderedNames().c_str(), haptic_sub_.getTopic().c_str(),
-             pnh.resolveName("haptic/quad_lateral").c_str(), lateral.c_str());
+             pnh.resolveName("haptic_quad_lateral").c_str(), lateral.c_str());
 }
 
 void MultirotorController::onHapticWrench(const geometry_msgs::WrenchStampedConstPtr& msg) {
@@ -118,29 +126,74 @@ void MultirotorController::onHapticWrench(const geometry_msgs::WrenchStampedCons
   tryPending();
 }
 
+void MultirotorController::onHapticImu(const sensor_msgs::ImuConstPtr& msg) {
+  const auto& f = msg->linear_acceleration;
+  const Eigen::Vector3d f_B(f.x, f.y, f.z);
+  if (!f_B.allFinite()) return;  // onImu warns about it by name
+  if (!haptic_imu_.empty() && msg->header.stamp <= haptic_imu_.back().first) {
+    if (msg->header.stamp < haptic_imu_.back().first) haptic_imu_.clear();  // time went back
+    else haptic_imu_.pop_back();
+  }
+  haptic_imu_.emplace_back(msg->header.stamp, f_B);
+  while (haptic_imu_.size() > kHapticDepth) haptic_imu_.pop_front();
+}
+
 void MultirotorController::applyHaptic(const ros::Time& stamp, const ControlState& x, TrajectoryPoint* point) {
   const bool active = mode_ == Mode::kArmed && stamp.toSec() >= params_.haptic_start;
   if (!active) {
     if (haptic_engaged_) ROS_INFO("multirotor_controller: haptic rendering off at t = %.3f s", stamp.toSec());
     haptic_engaged_ = false;
+    haptic_held_ = true;
+    have_hand_force_ = false;
+    last_rendered_B_.setZero();
     law_->setWrenchCompensation(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     return;
   }
-  if (!haptic_engaged_)
+  if (!haptic_engaged_) {
     ROS_INFO("multirotor_controller: haptic rendering on at t = %.3f s: holding the pose loosely at (%.3f, %.3f, "
              "%.3f) m", stamp.toSec(), x.p_W.x(), x.p_W.y(), x.p_W.z());
+    haptic_release_stamp_ = stamp;  // the hand's reaction builds up first: no release check yet
+  }
   haptic_engaged_ = true;
-  // Loose hold: the hand positions the vehicle; the law only damps (zero pose error).
-  point->p_W = x.p_W;
-  point->v_W.setZero();
-  point->a_W.setZero();
-  point->jerk_W.setZero();
-  point->snap_W.setZero();
-  point->omega_W.setZero();
-  point->omega_dot_W.setZero();
-  point->R_W_B = haptic_->params().fully_actuated ? x.R_W_B
-                                                   : rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(x.R_W_B)(2));
 
+  // --- does the hand hold the vehicle? The accelerometer (IMU t_{k-1}) feels the rotors' force
+  // plus the hand's: F_hand = m f_imu - F_rotors (the law's last demand), low-passed.
+  const double f_min = params_.haptic_release_force > 0.0 ? params_.haptic_release_force
+                                                         : 0.02 * model_.mass * kGravity;
+  for (auto it = haptic_imu_.rbegin(); it != haptic_imu_.rend(); ++it) {
+    if (it->first >= stamp) continue;
+    if (have_hand_force_ && it->first <= haptic_imu_stamp_) break;  // already used
+    const double dt = have_hand_force_ ? (it->first - haptic_imu_stamp_).toSec() : 0.0;
+    // The rotors deliver the law's force through the motors' first-order lag (thrust ~ Omega^2
+    // lags like Omega for small changes): compare the accelerometer with that, not the demand.
+    double tau_m = 0.0;
+    for (const Rotor& r : model_.rotors) tau_m = std::max(tau_m, r.time_constant);
+    if (!have_hand_force_) rotor_force_lag_B_ = law_->force_B();
+    else rotor_force_lag_B_ += (1.0 - std::exp(-dt / std::max(tau_m, 1e-3))) * (law_->force_B() - rotor_force_lag_B_);
+    const Eigen::Vector3d meas = model_.mass * it->second - rotor_force_lag_B_;
+    const double alpha = have_hand_force_ ? 1.0 - std::exp(-dt / params_.haptic_release_filter) : 1.0;
+    hand_force_B_ += alpha * (meas - hand_force_B_);
+    have_hand_force_ = true;
+    haptic_imu_stamp_ = it->first;
+    break;
+  }
+  // Share of the reaction to `force_B` (what the rotors push the hand with) the hand returns.
+  auto heldShare = [this](const Eigen::Vector3d& force_B) {
+    return -hand_force_B_.dot(force_B) / force_B.squaredNorm();
+  };
+  if (haptic_held_ && have_hand_force_ && (stamp - haptic_release_stamp_).toSec() >= kHapticDwell &&
+      last_rendered_B_.norm() > f_min && heldShare(last_rendered_B_) < 0.3) {
+    haptic_held_ = false;
+    haptic_release_stamp_ = stamp;
+    haptic_hold_p_W_ = x.p_W;
+    haptic_hold_yaw_ = rollPitchYaw(x.R_W_B)(2);
+    ROS_WARN("multirotor_controller: haptic: the hand let go at t = %.3f s (the accelerometer feels %.0f %% of the "
+             "reaction to the rendered %.3f N): rendering nothing, hovering level at (%.3f, %.3f, %.3f) m until a "
+             "hand pushes against it", stamp.toSec(), 100.0 * heldShare(last_rendered_B_), last_rendered_B_.norm(),
+             x.p_W.x(), x.p_W.y(), x.p_W.z());
+  }
+
+  // --- the desired wrench on the hand, stamped t_{k-1} ---
   const HapticWrench* w = nullptr;
   for (auto it = haptic_wrenches_.rbegin(); it != haptic_wrenches_.rend(); ++it) {
     if (it->stamp < stamp) {  // t_{k-1}: the newest stamped strictly before t_k
@@ -175,6 +228,32 @@ void MultirotorController::applyHaptic(const ros::Time& stamp, const ControlStat
     AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
                               "multirotor_controller: haptic/wrench_desired stale: rendering zero");
   }
+
+  // Released: take hold again once nothing needs the hand or the hand pushes against the hover
+  // the way the environment resists (its reaction is >= 70 % of what would be rendered).
+  if (!haptic_held_ && (stamp - haptic_release_stamp_).toSec() >= kHapticDwell &&
+      (force_B.norm() <= f_min || (have_hand_force_ && heldShare(force_B) >= 0.7))) {
+    haptic_held_ = true;
+    haptic_release_stamp_ = stamp;
+    ROS_INFO("multirotor_controller: haptic: held again at t = %.3f s: rendering", stamp.toSec());
+  }
+  if (!haptic_held_) {
+    point->p_W = haptic_hold_p_W_;
+    point->R_W_B = rotationFromRollPitchYaw(0.0, 0.0, haptic_hold_yaw_);
+    force_B.setZero();
+    torque_B.setZero();
+  } else {
+    point->p_W = x.p_W;  // loose hold: the hand positions the vehicle; the law only damps
+    point->R_W_B = haptic_->params().fully_actuated ? x.R_W_B
+                                                     : rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(x.R_W_B)(2));
+  }
+  point->v_W.setZero();
+  point->a_W.setZero();
+  point->jerk_W.setZero();
+  point->snap_W.setZero();
+  point->omega_W.setZero();
+  point->omega_dot_W.setZero();
+  last_rendered_B_ = force_B;
   // The compensation is a wrench acting on the vehicle that the law cancels: minus what the
   // rotors must add (force in world, torque in body).
   law_->setWrenchCompensation(-(x.R_W_B * force_B), -torque_B);

@@ -85,6 +85,13 @@ struct MultirotorControllerParams {
   /// ~haptic_lockstep: the virtual environment is a lockstep participant: wait for its answer to
   /// t_{k-1} (never forever, as for the estimate).
   bool haptic_lockstep = true;
+  /// ~haptic_release_force: the hand counts as holding while the accelerometer feels at least
+  /// 30 % of the reaction to the rendered force (>= 70 % to take hold again); below this
+  /// rendered force (N, [0, 100]; 0: 2 % of the model's weight) nothing is checked. Released, the
+  /// vehicle renders nothing and hovers, level, where the hand let go.
+  double haptic_release_force = 0.0;
+  /// ~haptic_release_filter: time constant of the low-pass on that measured hand force, s, (0, 1].
+  double haptic_release_filter = 0.02;
 
   /// Empty if valid, else "`~name` must be in [a, b], got x".
   std::string validate() const {
@@ -121,7 +128,9 @@ struct MultirotorControllerParams {
           range("estimate_max_force", estimate_max_force, 0.0, 1e4, false),
           range("estimate_max_torque", estimate_max_torque, 0.0, 1e4, false),
           range("haptic_start", haptic_start, 0.0, 1e6, false),
-          range("haptic_timeout", haptic_timeout, 0.0, 10.0, true)})
+          range("haptic_timeout", haptic_timeout, 0.0, 10.0, true),
+          range("haptic_release_force", haptic_release_force, 0.0, 100.0, false),
+          range("haptic_release_filter", haptic_release_filter, 0.0, 1.0, true)})
       if (!e.empty()) return e;
     if (haptic && disturbance_feedback)
       return "`~haptic` and `~disturbance_feedback` cannot both be true (the observer would see the "

@@ -76,6 +76,8 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   pnh.param("haptic_start", params_.haptic_start, params_.haptic_start);
   pnh.param("haptic_timeout", params_.haptic_timeout, params_.haptic_timeout);
   pnh.param("haptic_lockstep", params_.haptic_lockstep, params_.haptic_lockstep);
+  pnh.param("haptic_release_force", params_.haptic_release_force, params_.haptic_release_force);
+  pnh.param("haptic_release_filter", params_.haptic_release_filter, params_.haptic_release_filter);
   std::string error = params_.validate();
   if (!error.empty()) throw std::runtime_error(error);
   if (!params_.state_source.empty() && params_.state_source[0] != '/')

@@ -19,7 +19,7 @@
  * exert ON THE HAND, at the handle point, frame `world` (force N, couple N m).
  *
  * Parameters (private; config/<vehicle>_haptic_<env>.yaml): ~handle_point [x, y, z] (m, body, from the CoM:
- * the same point as the controller's ~haptic/handle_point and the simulator's hand/handle_point),
+ * the same point as the controller's ~haptic_handle_point and the simulator's hand/handle_point),
  * ~virtual_environment/{walls: [{point, normal, stiffness, damping}], spring: {anchor_position,
  * anchor_rpy, stiffness, damping, rotational_stiffness, rotational_damping}, viscous: {damping,
  * rotational_damping}, max_force, max_torque} (virtual_environment_params.h). Unknown or

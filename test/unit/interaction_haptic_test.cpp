@@ -245,7 +245,7 @@ TEST(HapticRenderer, NonFiniteOrAbsurdDesiredWrenchIsZeroWithItsName) {
   EXPECT_EQ(r.rejectReason(), "haptic.torque is not finite");
   r.setDesiredWrench(Eigen::Vector3d(0, 0, 11), Eigen::Vector3d::Zero());
   EXPECT_FALSE(r.update());
-  EXPECT_NE(r.rejectReason().find("haptic/max_force"), std::string::npos);
+  EXPECT_NE(r.rejectReason().find("haptic_max_force"), std::string::npos);
   expectNear(r.rotorForce_B(), Eigen::Vector3d::Zero());
   expectNear(r.rotorTorque_B(), Eigen::Vector3d::Zero());
 }
@@ -253,10 +253,10 @@ TEST(HapticRenderer, NonFiniteOrAbsurdDesiredWrenchIsZeroWithItsName) {
 TEST(HapticRendererParams, ValidateNamesTheKey) {
   HapticRendererParams p;
   p.handle_point_B = Eigen::Vector3d(0, 0, kNaN);
-  EXPECT_NE(p.validate().find("`haptic/handle_point`"), std::string::npos);
+  EXPECT_NE(p.validate().find("`haptic_handle_point`"), std::string::npos);
   p.handle_point_B.setZero();
   p.max_torque = -1.0;
-  EXPECT_EQ(p.validate(), "`haptic/max_torque` must be > 0, got -1");
+  EXPECT_EQ(p.validate(), "`haptic_max_torque` must be > 0, got -1");
   EXPECT_THROW(HapticRenderer{p}, std::invalid_argument);
 }
 

@@ -37,16 +37,16 @@ struct HapticRendererParams {
   enum class QuadLateral { kForce, kMoment };
   /// From the vehicle model (the controller's law: !isUnderactuated()).
   bool fully_actuated = true;
-  /// haptic/handle_point: m, body frame, from the CoM; |.| <= 2 m. Must equal the grip point
+  /// haptic_handle_point: m, body frame, from the CoM; |.| <= 2 m. Must equal the grip point
   /// the hand coupling (simulator) or the real handle uses.
   Eigen::Vector3d handle_point_B = Eigen::Vector3d::Zero();
-  /// haptic/quad_lateral: force | moment (quadrotor only).
+  /// haptic_quad_lateral: force | moment (quadrotor only).
   QuadLateral quad_lateral = QuadLateral::kForce;
-  /// haptic/max_force, max_torque: |desired| above this is absurd: rejected (N / N m, > 0).
+  /// haptic_max_force, max_torque: |desired| above this is absurd: rejected (N / N m, > 0).
   double max_force = 50.0;
   double max_torque = 5.0;
 
-  /// Empty if valid, else e.g. "`haptic/max_force` must be > 0, got 0".
+  /// Empty if valid, else e.g. "`haptic_max_force` must be > 0, got 0".
   std::string validate() const;
   /// "force" | "moment" -> quad_lateral; false for anything else.
   bool setQuadLateral(const std::string& name);

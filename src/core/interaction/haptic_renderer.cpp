@@ -11,11 +11,11 @@ constexpr const char* HapticRenderer::kComponentNames[6];
 std::string HapticRendererParams::validate() const {
   std::ostringstream os;
   if (!handle_point_B.allFinite() || handle_point_B.norm() > 2.0)
-    os << "`haptic/handle_point` must be finite with norm <= 2 m, got [" << handle_point_B.transpose() << "]";
+    os << "`haptic_handle_point` must be finite with norm <= 2 m, got [" << handle_point_B.transpose() << "]";
   else if (!(std::isfinite(max_force) && max_force > 0.0))
-    os << "`haptic/max_force` must be > 0, got " << max_force;
+    os << "`haptic_max_force` must be > 0, got " << max_force;
   else if (!(std::isfinite(max_torque) && max_torque > 0.0))
-    os << "`haptic/max_torque` must be > 0, got " << max_torque;
+    os << "`haptic_max_torque` must be > 0, got " << max_torque;
   return os.str();
 }
 
@@ -55,10 +55,10 @@ bool HapticRenderer::update() {
   if (!desired_force_B_.allFinite()) why = "haptic.force is not finite";
   else if (!desired_couple_B_.allFinite()) why = "haptic.torque is not finite";
   else if (desired_force_B_.norm() > params_.max_force)
-    why = "|haptic.force| = " + std::to_string(desired_force_B_.norm()) + " N is above haptic/max_force " +
+    why = "|haptic.force| = " + std::to_string(desired_force_B_.norm()) + " N is above haptic_max_force " +
           std::to_string(params_.max_force) + " N";
   else if (desired_couple_B_.norm() > params_.max_torque)
-    why = "|haptic.torque| = " + std::to_string(desired_couple_B_.norm()) + " N m is above haptic/max_torque " +
+    why = "|haptic.torque| = " + std::to_string(desired_couple_B_.norm()) + " N m is above haptic_max_torque " +
           std::to_string(params_.max_torque) + " N m";
   if (!why.empty()) {
     reject_reason_ = why;

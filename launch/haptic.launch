@@ -1,0 +1,104 @@
+<!-- The flying haptic interface (docs/haptics.md), headless: the vehicle takes off to 1 m and
+     hovers; a hand grabs its handle (the simulator's hand coupling, a spring-damper between
+     hand/pose and the handle point); from haptic_start the controller renders the wrench the
+     virtual environment asks for on the hand (haptic/wrench_desired) and holds its pose loosely.
+       roslaunch aerial_phri haptic.launch                             # hexarotor, wall, scripted hand
+       roslaunch aerial_phri haptic.launch environment:=spring         # hexarotor, 6-DoF spring
+       roslaunch aerial_phri haptic.launch vehicle:=crazyflie_x        # quadrotor, spring
+       roslaunch aerial_phri haptic.launch hand:=interactive           # real time: you publish hand/pose
+     Arguments: vehicle (hexarotor_tilted | crazyflie_x), law (default feedback_linearization for
+     the hexarotor, geometric for the Crazyflie), ns (hex | quad), environment (config/<vehicle>_
+     haptic_<environment>.yaml: its virtual_environment and, scripted, its hand_script), hand
+     (scripted: scripts/haptic_hand.py moves the hand; interactive: nobody does, real time),
+     handle_point (m, body, from the CoM; one value for the simulator's grip, the virtual
+     environment and the controller), hand_* (the grip: N/m, N s/m, N m/rad, N m s/rad),
+     quad_lateral (force | moment), haptic_start (s sim), lockstep (default: true when scripted),
+     noise, recorder (a test's Python recorder answers recorder/ack), rviz (reserved, no effect). -->
+<launch>
+  <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x"/>
+  <arg name="_known" value="$(eval {'hexarotor_tilted': 1, 'crazyflie_x': 1}[vehicle])"/>
+  <arg name="law" default="$(eval {'hexarotor_tilted': 'feedback_linearization', 'crazyflie_x': 'geometric'}[vehicle])"/>
+  <arg name="ns" default="$(eval {'hexarotor_tilted': 'hex', 'crazyflie_x': 'quad'}[vehicle])"/>
+  <arg name="environment" default="$(eval {'hexarotor_tilted': 'wall', 'crazyflie_x': 'spring'}[vehicle])"/>
+  <arg name="environment_file" default="$(find aerial_phri)/config/$(arg vehicle)_haptic_$(arg environment).yaml"/>
+  <arg name="hand" default="scripted" doc="scripted | interactive"/>
+  <arg name="_hand_known" value="$(eval {'scripted': 1, 'interactive': 1}[hand])"/>
+  <arg name="scripted" value="$(eval hand == 'scripted')"/>
+  <arg name="handle_point" default="$(eval {'hexarotor_tilted': '[0.0, 0.0, -0.10]', 'crazyflie_x': '[0.0, 0.0, 0.0]'}[vehicle])"/>
+  <!-- The grip: firm for the hexarotor (it holds the couples the vehicle renders), a pivot for
+       the Crazyflie (force mode: the vehicle tilts about the handle to render f_x, f_y). -->
+  <arg name="hand_stiffness" default="$(eval {'hexarotor_tilted': 300.0, 'crazyflie_x': 20.0}[vehicle])"/>
+  <arg name="hand_damping" default="$(eval {'hexarotor_tilted': 20.0, 'crazyflie_x': 0.3}[vehicle])"/>
+  <arg name="hand_rotational_stiffness" default="$(eval {'hexarotor_tilted': 5.0, 'crazyflie_x': 0.0}[vehicle])"/>
+  <arg name="hand_rotational_damping" default="$(eval {'hexarotor_tilted': 0.5, 'crazyflie_x': 0.0}[vehicle])"/>
+  <arg name="quad_lateral" default="force" doc="force | moment (quadrotor only)"/>
+  <arg name="haptic_start" default="6.0"/>
+  <arg name="lockstep" default="$(arg scripted)"/>
+  <arg name="noise" default="true"/>
+  <arg name="lockstep_timeout" default="1.0"/>
+  <arg name="recorder" default="false"/>
+  <arg name="rviz" default="false" doc="reserved: rviz is added by the rviz configs"/>
+  <arg name="manager" default="haptic_manager"/>
+  <arg name="hand_participant" if="$(arg scripted)" value=", {name: hand, topic: hand/ack, required: false}"/>
+  <arg name="hand_participant" unless="$(arg scripted)" value=""/>
+  <arg name="recorder_participant" if="$(arg recorder)" value=", {name: recorder, topic: recorder/ack, required: false}"/>
+  <arg name="recorder_participant" unless="$(arg recorder)" value=""/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
+        output="screen" required="true">
+    <param name="noise" value="$(arg noise)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <rosparam subst_value="true">
+      vehicles:
+        - name: $(arg ns)
+          urdf: $(find aerial_phri)/urdf/$(arg vehicle).urdf
+          initial_position: [0.0, 0.0, 0.0]
+          hand: {stiffness: $(arg hand_stiffness), damping: $(arg hand_damping),
+                 rotational_stiffness: $(arg hand_rotational_stiffness),
+                 rotational_damping: $(arg hand_rotational_damping), handle_point: $(arg handle_point)}
+          participants: [{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
+                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true},
+                         {name: virtual_environment, topic: haptic/wrench_desired, node: /$(arg manager), required: false}
+                         $(arg hand_participant) $(arg recorder_participant)]
+    </rosparam>
+  </node>
+
+  <group ns="$(arg ns)">
+    <node pkg="nodelet" type="nodelet" name="controller"
+          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
+      <param name="law" value="$(arg law)"/>
+      <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
+      <param name="state_source" value="/$(arg manager)"/>
+      <param name="reference_lockstep" value="$(arg lockstep)"/>
+      <param name="haptic" value="true"/>
+      <param name="haptic_start" value="$(arg haptic_start)"/>
+      <param name="haptic_lockstep" value="$(arg lockstep)"/>
+      <param name="haptic_quad_lateral" value="$(arg quad_lateral)"/>
+      <rosparam subst_value="true">haptic_handle_point: $(arg handle_point)</rosparam>
+      <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
+      <remap from="reference" to="reference/nominal"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="virtual_environment"
+          args="load aerial_phri/virtual_environment /$(arg manager)" output="screen" required="true">
+      <rosparam command="load" file="$(arg environment_file)"/>
+      <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="trajectory"
+          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
+      <param name="timeline" value="$(find aerial_phri)/config/timeline_haptic.yaml"/>
+      <param name="state_source" value="/$(arg manager)"/>
+    </node>
+    <node if="$(arg scripted)" pkg="aerial_phri" type="haptic_hand.py" name="hand" output="screen"
+          launch-prefix="/usr/bin/python3">
+      <rosparam command="load" file="$(arg environment_file)"/>
+      <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
+    </node>
+  </group>
+</launch>
