@@ -13,7 +13,9 @@
      handle_point (m, body, from the CoM; one value for the simulator's grip, the virtual
      environment and the controller), hand_* (the grip: N/m, N s/m, N m/rad, N m s/rad),
      quad_lateral (force | moment), haptic_start (s sim), lockstep (default: true when scripted),
-     noise, recorder (a test's Python recorder answers recorder/ack), rviz (reserved, no effect). -->
+     noise, recorder (a test's Python recorder answers recorder/ack), virtual_environment (false:
+     no virtual_environment node; someone else publishes haptic/wrench_desired, not awaited),
+     rviz (reserved, no effect). -->
 <launch>
   <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x"/>
   <arg name="_known" value="$(eval {'hexarotor_tilted': 1, 'crazyflie_x': 1}[vehicle])"/>
@@ -36,9 +38,14 @@
   <arg name="lockstep" default="$(arg scripted)"/>
   <arg name="noise" default="true"/>
   <arg name="lockstep_timeout" default="1.0"/>
-  <arg name="recorder" default="false"/>
-  <arg name="rviz" default="false" doc="reserved: rviz is added by the rviz configs"/>
   <arg name="manager" default="haptic_manager"/>
+  <arg name="recorder" default="false"/>
+  <arg name="virtual_environment" default="true"/>
+  <arg name="haptic_lockstep" value="$(eval lockstep and virtual_environment)"/>
+  <arg name="ve_participant" if="$(arg virtual_environment)"
+       value=", {name: virtual_environment, topic: haptic/wrench_desired, node: /$(arg manager), required: false}"/>
+  <arg name="ve_participant" unless="$(arg virtual_environment)" value=""/>
+  <arg name="rviz" default="false" doc="reserved: rviz is added by the rviz configs"/>
   <arg name="hand_participant" if="$(arg scripted)" value=", {name: hand, topic: hand/ack, required: false}"/>
   <arg name="hand_participant" unless="$(arg scripted)" value=""/>
   <arg name="recorder_participant" if="$(arg recorder)" value=", {name: recorder, topic: recorder/ack, required: false}"/>
@@ -64,9 +71,8 @@
                  rotational_stiffness: $(arg hand_rotational_stiffness),
                  rotational_damping: $(arg hand_rotational_damping), handle_point: $(arg handle_point)}
           participants: [{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
-                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true},
-                         {name: virtual_environment, topic: haptic/wrench_desired, node: /$(arg manager), required: false}
-                         $(arg hand_participant) $(arg recorder_participant)]
+                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true}
+                         $(arg ve_participant) $(arg hand_participant) $(arg recorder_participant)]
     </rosparam>
   </node>
 
@@ -79,13 +85,13 @@
       <param name="reference_lockstep" value="$(arg lockstep)"/>
       <param name="haptic" value="true"/>
       <param name="haptic_start" value="$(arg haptic_start)"/>
-      <param name="haptic_lockstep" value="$(arg lockstep)"/>
+      <param name="haptic_lockstep" value="$(arg haptic_lockstep)"/>
       <param name="haptic_quad_lateral" value="$(arg quad_lateral)"/>
       <rosparam subst_value="true">haptic_handle_point: $(arg handle_point)</rosparam>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
       <remap from="reference" to="reference/nominal"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="virtual_environment"
+    <node if="$(arg virtual_environment)" pkg="nodelet" type="nodelet" name="virtual_environment"
           args="load aerial_phri/virtual_environment /$(arg manager)" output="screen" required="true">
       <rosparam command="load" file="$(arg environment_file)"/>
       <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
