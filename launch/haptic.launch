@@ -18,13 +18,16 @@
      rviz (reserved, no effect). -->
 <launch>
   <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x"/>
-  <arg name="_known" value="$(eval {'hexarotor_tilted': 1, 'crazyflie_x': 1}[vehicle])"/>
+  <!-- Bad values stop roslaunch with the valid ones listed (the pattern of include/validate_args.launch). -->
+  <arg name="_check_vehicle" value="$(eval vehicle in ['hexarotor_tilted', 'crazyflie_x'] or {}['vehicle:=%s is not valid for haptic.launch; valid: hexarotor_tilted | crazyflie_x' % vehicle])"/>
   <arg name="law" default="$(eval {'hexarotor_tilted': 'feedback_linearization', 'crazyflie_x': 'geometric'}[vehicle])"/>
   <arg name="ns" default="$(eval {'hexarotor_tilted': 'hex', 'crazyflie_x': 'quad'}[vehicle])"/>
   <arg name="environment" default="$(eval {'hexarotor_tilted': 'wall', 'crazyflie_x': 'spring'}[vehicle])"/>
   <arg name="environment_file" default="$(find aerial_phri)/config/$(arg vehicle)_haptic_$(arg environment).yaml"/>
   <arg name="hand" default="scripted" doc="scripted | interactive"/>
-  <arg name="_hand_known" value="$(eval {'scripted': 1, 'interactive': 1}[hand])"/>
+  <arg name="_check_hand" value="$(eval hand in ['scripted', 'interactive'] or {}['hand:=%s is not valid; valid: scripted | interactive' % hand])"/>
+  <arg name="environments" value="$(eval {'hexarotor_tilted': 'wall spring', 'crazyflie_x': 'spring'}[vehicle])"/>
+  <arg name="_check_environment" value="$(eval environment in environments.split() or {}['environment:=%s is not valid for %s; valid: %s (config/%s_haptic_NAME.yaml), or environment_file:=PATH' % (environment, vehicle, ' | '.join(environments.split()), vehicle)])"/>
   <arg name="scripted" value="$(eval hand == 'scripted')"/>
   <arg name="handle_point" default="$(eval {'hexarotor_tilted': '[0.0, 0.0, -0.10]', 'crazyflie_x': '[0.0, 0.0, 0.0]'}[vehicle])"/>
   <!-- The grip: firm for the hexarotor (it holds the couples the vehicle renders), a pivot for
@@ -34,6 +37,7 @@
   <arg name="hand_rotational_stiffness" default="$(eval {'hexarotor_tilted': 5.0, 'crazyflie_x': 0.0}[vehicle])"/>
   <arg name="hand_rotational_damping" default="$(eval {'hexarotor_tilted': 0.5, 'crazyflie_x': 0.0}[vehicle])"/>
   <arg name="quad_lateral" default="force" doc="force | moment (quadrotor only)"/>
+  <arg name="_check_quad_lateral" value="$(eval quad_lateral in ['force', 'moment'] or {}['quad_lateral:=%s is not valid; valid: force | moment' % quad_lateral])"/>
   <arg name="haptic_start" default="6.0"/>
   <arg name="lockstep" default="$(arg scripted)"/>
   <arg name="noise" default="true"/>
@@ -86,6 +90,8 @@
       <param name="haptic" value="true"/>
       <param name="haptic_start" value="$(arg haptic_start)"/>
       <param name="haptic_lockstep" value="$(arg haptic_lockstep)"/>
+      <!-- Only the environment nodelet (in this manager) may ask for a wrench. -->
+      <param name="haptic_source" value="$(eval '/' + manager if virtual_environment else '')"/>
       <param name="haptic_quad_lateral" value="$(arg quad_lateral)"/>
       <rosparam subst_value="true">haptic_handle_point: $(arg handle_point)</rosparam>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>

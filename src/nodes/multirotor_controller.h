@@ -93,7 +93,7 @@ class MultirotorController {
   void onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg);
   // Haptic mode (multirotor_controller_haptic.cpp).
   void setupHaptic(ros::NodeHandle& pnh);
-  void onHapticWrench(const geometry_msgs::WrenchStampedConstPtr& msg);
+  void onHapticWrench(const ros::MessageEvent<geometry_msgs::WrenchStamped const>& event);
   /// In haptic mode from ~haptic_start: loosens `point` to the measured pose and sets the law's
   /// compensation to render the haptic/wrench_desired stamped before `stamp` (zero if stale/bad).
   void applyHaptic(const ros::Time& stamp, const ControlState& x, TrajectoryPoint* point);
@@ -163,6 +163,8 @@ class MultirotorController {
   Eigen::Vector3d last_rendered_B_ = Eigen::Vector3d::Zero();  // N, force asked of the rotors last step
   Eigen::Vector3d haptic_hold_p_W_ = Eigen::Vector3d::Zero();  // released: hover here, level
   double haptic_hold_yaw_ = 0.0;
+  std::string haptic_source_;  // ~haptic_source: the only publisher accepted (empty: any)
+  uint64_t haptic_foreign_ = 0;
   ros::Time haptic_imu_stamp_;  // the IMU sample the hand force estimate last used
   Eigen::Vector3d rotor_force_lag_B_ = Eigen::Vector3d::Zero();  // N: the law's force through the motor lag
   ros::Time haptic_release_stamp_;  // last take-hold / let-go (no change within kHapticDwell)

@@ -15,7 +15,8 @@
 // force (< 30 %, ~haptic_release_force, ~haptic_release_filter); the controller renders nothing and
 // hovers, level, where it was let go, until a hand pushes against it as the environment would.
 // A stale (> ~haptic_timeout), non-finite, absurd (> ~haptic_max_force, max_torque) or
-// foreign-frame wrench renders zero with a throttled warning naming the field.
+// foreign-frame wrench renders zero with a throttled warning naming the field; one from a node
+// other than ~haptic_source (if set, e.g. /haptic_manager) is ignored and counted.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -51,6 +52,8 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
   if (!hp.setQuadLateral(lateral))
     throw std::runtime_error("`" + pnh.resolveName("haptic_quad_lateral") + "` must be force or moment, got '" +
                              lateral + "'");
+  pnh.param<std::string>("haptic_source", haptic_source_, "");
+  if (!haptic_source_.empty() && haptic_source_[0] != '/') haptic_source_ = "/" + haptic_source_;
   pnh.param("haptic_max_force", hp.max_force, hp.max_force);
   pnh.param("haptic_max_torque", hp.max_torque, hp.max_torque);
   const std::string e = hp.validate();
@@ -85,7 +88,17 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
              pnh.resolveName("haptic_quad_lateral").c_str(), lateral.c_str());
 }
 
-void MultirotorController::onHapticWrench(const geometry_msgs::WrenchStampedConstPtr& msg) {
+void MultirotorController::onHapticWrench(const ros::MessageEvent<geometry_msgs::WrenchStamped const>& event) {
+  const geometry_msgs::WrenchStamped::ConstPtr& msg = event.getConstMessage();
+  if (!haptic_source_.empty() && event.getPublisherName() != haptic_source_) {
+    // Only the declared environment's answers count (lockstep: a foreign message never takes its slot).
+    ++haptic_foreign_;
+    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                              "multirotor_controller: foreign haptic/wrench_desired from %s ignored (~haptic_source is "
+                              "%s; %lu so far)", event.getPublisherName().c_str(), haptic_source_.c_str(),
+                              static_cast<unsigned long>(haptic_foreign_));
+    return;
+  }
   HapticWrench w;
   w.stamp = msg->header.stamp;
   w.force = Eigen::Vector3d(msg->wrench.force.x, msg->wrench.force.y, msg->wrench.force.z);

@@ -4,7 +4,9 @@ noise). The hand grabs the handle at 5 s, haptic rendering starts at 6 s, the ha
 8 s and holds; steady state is scored over [11, 12] s; the hand lets go at 12 s; the run is
 watched to 17 s. ~scenario:
 
-hex_wall (haptic_hexarotor_wall.test): the hand pushes the handle 2.5 cm behind a 200 N/m wall.
+hex_wall (haptic_hexarotor_wall.test): the hand pushes the handle 2.5 cm behind a 200 N/m wall;
+  meanwhile (~foreign) this test publishes a foreign 20 N haptic/wrench_desired on the same stamps
+  from 9 to 12 s, which the controller must ignore (the scored window is inside it).
 hex_spring (haptic_hexarotor_spring.test): the hand pulls and twists against a 6-DoF spring
   (30 N/m, 1 N m/rad).
 quad_spring (haptic_quadrotor.test, crazyflie_x): the hand pulls against a 1 N/m spring.
@@ -65,6 +67,11 @@ class Recorder(object):
         self.timeouts = 0
         opts = dict(queue_size=100000, buff_size=2 ** 24, tcp_nodelay=True)
         self.ack = rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100, tcp_nodelay=True)
+        # ~foreign: a second publisher asks for 20 N in +x over [9, 12] s with the environment's stamps;
+        # the controller must ignore it (~haptic_source), so the steady state below is unchanged.
+        self.foreign = rospy.get_param("~foreign", False)
+        self.foreign_pub = rospy.Publisher(ns + "/haptic/wrench_desired", WrenchStamped, queue_size=100,
+                                           tcp_nodelay=True)
         rospy.Subscriber(ns + "/hand/wrench", WrenchStamped, self.on_wrench, callback_args=self.hand, **opts)
         rospy.Subscriber(ns + "/haptic/wrench_desired", WrenchStamped, self.on_wrench, callback_args=self.desired,
                          **opts)
@@ -74,6 +81,8 @@ class Recorder(object):
         rospy.Subscriber(ns + "/odometry", Odometry, self.on_odom, **opts)
 
     def on_wrench(self, m, store):
+        if store is self.desired and m._connection_header.get("callerid") != "/haptic_manager":
+            return  # this test's own foreign message (below)
         f, t = m.wrench.force, m.wrench.torque
         with self.lock:
             store[m.header.stamp.to_nsec()] = (m.header.frame_id, (f.x, f.y, f.z, t.x, t.y, t.z))
@@ -96,6 +105,12 @@ class Recorder(object):
         a = PointStamped()
         a.header.stamp = m.header.stamp
         try:
+            if self.foreign and 9.0 <= m.header.stamp.to_sec() <= 12.0:
+                w = WrenchStamped()
+                w.header.stamp = m.header.stamp
+                w.header.frame_id = "world"
+                w.wrench.force.x = 20.0
+                self.foreign_pub.publish(w)
             self.ack.publish(a)
         except rospy.ROSException:  # shutting down after the test
             pass
