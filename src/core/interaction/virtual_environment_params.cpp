@@ -37,7 +37,8 @@ std::string VirtualEnvironmentParams::validate() const {
       if (!e.empty()) return e;
     const double n = w.normal_W.norm();
     if (!w.normal_W.allFinite() || !(n >= 0.5 && n <= 2.0))
-      return mustBe(k + "normal", "a finite unit vector (norm in [0.5, 2]); its norm is", n);
+      return "`virtual_environment/" + k + "normal` must be a finite vector with norm in [0.5, 2] (it is "
+             "normalised), got norm " + std::to_string(n);
   }
   if (spring_enabled) {
     const VirtualSpringParams& s = spring;
@@ -49,7 +50,7 @@ std::string VirtualEnvironmentParams::validate() const {
       if (!e.empty()) return e;
     const double qn = s.anchor_orientation_W.coeffs().norm();
     if (!s.anchor_orientation_W.coeffs().allFinite() || std::abs(qn - 1.0) > 0.1)
-      return mustBe("spring/anchor_orientation", "a unit quaternion; its norm is", qn);
+      return "`virtual_environment/spring/anchor_orientation` must be a unit quaternion, got norm " + std::to_string(qn);
   }
   for (const std::string& e : {nonNegative("viscous/damping", viscous_damping),
                                nonNegative("viscous/rotational_damping", viscous_rotational_damping)})
