@@ -24,6 +24,9 @@
   <!-- Lockstep (deterministic, not at the mercy of machine load); the report answers each state
        as an optional participant so it loses nothing. realtime:=true (or lockstep:=false) paces to the wall clock. -->
   <arg name="realtime" default="false"/>
+  <!-- The simulator stops stepping at stop_after s of sim time (default: once the report has its
+       data); scripts/screenshot_rviz.sh freezes the scene with it to take its picture. -->
+  <arg name="stop_after" default="$(eval float(arg('duration')) + 0.5)"/>
   <arg name="lockstep" default="$(eval not realtime)"/>
   <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/hex.rviz); best with realtime:=true"/>
   <arg name="title" default="$(eval 'push_interaction_' + ('compliant' if str(compliant).lower() == 'true' else 'stiff'))"/>
@@ -46,7 +49,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="recorder" value="$(arg lockstep)"/>
     <!-- The simulator stops stepping once the report has its data (it plots meanwhile). -->
-    <arg name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
+    <arg name="stop_after" value="$(arg stop_after)"/>
   </include>
   <group ns="hex">
     <node pkg="aerial_phri" type="push_script.py" name="person" output="screen"

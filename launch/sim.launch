@@ -61,6 +61,6 @@
   <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
         name="robot_state_publisher" ns="$(arg ns)" clear_params="true">
     <param name="robot_description" textfile="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
-    <param name="frame_prefix" value="$(arg ns)/"/>
+    <param name="tf_prefix" value="$(arg ns)"/>  <!-- Debian's robot_state_publisher 1.15.2: tf_prefix, not frame_prefix -->
   </node>
 </launch>

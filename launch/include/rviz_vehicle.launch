@@ -1,6 +1,6 @@
 <!-- What rviz needs of one vehicle (included by the scenario launch files when rviz:=true; not a
      scenario of its own): its URDF as <ns>/robot_description, robot_state_publisher turning the
-     simulator's joint_states (rotor angles) into tf <ns>/base_link -> <ns>/rotor_i (frame_prefix
+     simulator's joint_states (rotor angles) into tf <ns>/base_link -> <ns>/rotor_i (tf_prefix
      <ns>/, so one URDF serves every namespace; the simulator publishes world -> <ns>/base_link),
      and rviz_helper.py (the references as poses, the path flown). -->
 <launch>
@@ -10,7 +10,8 @@
     <param name="robot_description" textfile="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"
           clear_params="true">
-      <param name="frame_prefix" value="$(arg ns)/"/>
+      <!-- Debian's robot_state_publisher (1.15.2) prefixes with tf_prefix (frame_prefix is ROS 2) -->
+      <param name="tf_prefix" value="$(arg ns)"/>
       <param name="publish_frequency" value="30.0"/>
     </node>
     <node pkg="aerial_phri" type="rviz_helper.py" name="rviz_helper" clear_params="true"

@@ -53,6 +53,13 @@ CASES = {
 }
 
 
+def launch_path(name):
+    """The file of `roslaunch aerial_phri NAME`, by its full path: under ctest the package is
+    found twice (install space and source tree), which `roslaunch PKG FILE` refuses."""
+    pkg = subprocess.check_output(["rospack", "find", "aerial_phri"], universal_newlines=True).strip()
+    return os.path.join(pkg, "launch", name)
+
+
 def free_port():
     s = socket.socket()
     s.bind(("", 0))
@@ -66,7 +73,7 @@ def run_case(name):
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://localhost:%d" % free_port()
     env["ROS_HOME"] = tempfile.mkdtemp(prefix="launch_args_")
-    cmd = ["roslaunch", "aerial_phri", launch] + args
+    cmd = ["roslaunch", launch_path(launch)] + args
     print("requirement: a bad launch argument stops roslaunch with a non-zero exit code and lists the valid values")
     print("$ " + " ".join(cmd))
     p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,

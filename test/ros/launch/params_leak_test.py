@@ -16,6 +16,13 @@ import tempfile
 import time
 
 
+def launch_path(name):
+    """The file of `roslaunch aerial_phri NAME`, by its full path: under ctest the package is
+    found twice (install space and source tree), which `roslaunch PKG FILE` refuses."""
+    pkg = subprocess.check_output(["rospack", "find", "aerial_phri"], universal_newlines=True).strip()
+    return os.path.join(pkg, "launch", name)
+
+
 def free_port():
     s = socket.socket()
     s.bind(("", 0))
@@ -38,7 +45,7 @@ def main():
                               stderr=subprocess.STDOUT, universal_newlines=True)
 
     def launch(*args):
-        cmd = ["roslaunch", "aerial_phri"] + list(args) + ["output_dir:=" + out_dir]
+        cmd = ["roslaunch", launch_path(args[0])] + list(args[1:]) + ["output_dir:=" + out_dir]
         print("$ " + " ".join(cmd))
         p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              universal_newlines=True, start_new_session=True)
