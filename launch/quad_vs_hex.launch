@@ -50,7 +50,7 @@
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
-    <param name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
+    <param name="stop_after" value="$(eval float(arg('duration')) + 0.05)"/>
     <rosparam subst_value="true">
       vehicles:
         - name: hex
@@ -107,7 +107,6 @@
       settle_after: 8.0
       output_dir: $(arg output_dir)
       title: quad_vs_hex
-      lockstep_ack: $(arg recorder)
       manager: /$(arg manager)
     </rosparam>
   </node>
