@@ -7,6 +7,9 @@
   <arg name="duration" default="60.0" doc="s of sim time (the report then ends the launch)"/>
   <arg name="realtime" default="false" doc="true: paced to the wall clock (to watch it); false: lockstep"/>
   <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/quad.rviz)"/>
+  <!-- recorder:=true: the simulator also awaits an optional recorder answering on recorder/ack
+       (a test that must see every state; flight.launch) -->
+  <arg name="recorder" default="$(arg report)"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
@@ -15,6 +18,7 @@
     <arg name="duration" value="$(arg duration)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="recorder" value="$(arg recorder)"/>
     <arg name="report" value="$(arg report)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
   </include>

@@ -17,6 +17,9 @@
   <arg name="realtime" default="true"/>
   <arg name="lockstep" default="$(eval not realtime)"/>
   <arg name="rviz" default="false"/>
+  <!-- recorder:=true: the simulator also awaits an optional recorder answering on recorder/ack
+       (a test that must see every state; flight.launch) -->
+  <arg name="recorder" default="false"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
@@ -26,6 +29,7 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="recorder" value="$(arg recorder)"/>
     <arg name="observer" value="momentum"/>
     <arg name="admittance" value="true"/>
     <arg name="compliant" value="$(arg compliant)"/>

@@ -98,8 +98,10 @@
   <!-- One report for both namespaces. Its per-push lines take one push list and one stiffness,
        and the two vehicles have their own, so it scores deviations only; the per-push figures of
        both vehicles (displacement vs F/K) are checked by test/ros/launch/quad_vs_hex.test. -->
+  <!-- false: a test reads the report's files after it (the report then does not end the launch) -->
+  <arg name="report_required" default="true"/>
   <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report" output="screen"
-        required="true" launch-prefix="/usr/bin/python3" clear_params="true">
+        required="$(arg report_required)" launch-prefix="/usr/bin/python3" clear_params="true">
     <param name="compliant" value="$(arg compliant)"/>
     <rosparam subst_value="true">
       namespaces: [hex, quad]
