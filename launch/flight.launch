@@ -54,6 +54,8 @@
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="observer" value="$(arg observer)"/>
+    <arg name="executor" value="$(arg executor)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <!-- timeline is only used (and checked) when timeline_file is not given -->
     <arg name="timeline" value="$(eval timeline if timeline_file.endswith('/config/timeline_' + timeline + '.yaml') else '')"/>
     <arg name="booleans" value="noise=$(arg noise) report=$(arg report) realtime=$(arg realtime) lockstep=$(arg lockstep) admittance=$(arg admittance) disturbance_feedback=$(arg disturbance_feedback) compliant=$(arg compliant) rviz=$(arg rviz)"/>

@@ -25,6 +25,9 @@
   <arg name="rviz" default="false"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="flight_manager"/>
+  <!-- The simulator stops stepping at stop_after s (default: once the recorders have closed their
+       bags; scripts/screenshot_rviz.sh freezes the scene with it). -->
+  <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05)"/>
 
   <include file="$(find aerial_phri)/launch/include/validate_args.launch">
     <arg name="booleans" value="compliant=$(arg compliant) noise=$(arg noise) report=$(arg report) realtime=$(arg realtime) lockstep=$(arg lockstep) rviz=$(arg rviz)"/>
@@ -50,7 +53,7 @@
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
-    <param name="stop_after" value="$(eval float(arg('duration')) + 0.05)"/>
+    <param name="stop_after" value="$(arg stop_after)"/>
     <rosparam subst_value="true">
       vehicles:
         - name: hex

@@ -16,6 +16,8 @@
   <arg name="rotors" default="[]"/>
   <arg name="transport" default="udp"/>
   <arg name="command_level" default="motor"/>
+  <arg name="executor" default=""/>
+  <arg name="lockstep" default="true"/>
   <!-- space-separated booleans to check, each "name=value" -->
   <arg name="booleans" default=""/>
   <!-- space-separated numbers that must be finite and > 0, each "name=value" -->
@@ -49,6 +51,9 @@
   <arg name="check_transport" value="$(eval transport in ['udp', 'serial'] or {}['transport:=%s is not valid; valid: udp | serial' % transport])"/>
   <arg name="check_command_level" value="$(eval command_level in ['motor', 'attitude'] or {}['command_level:=%s is not valid; valid: motor | attitude' % command_level])"/>
 
+  <!-- docs/executor.md: inline (the simulator's thread runs the manager's participants) needs lockstep -->
+  <arg name="check_executor" value="$(eval executor in ['', 'inline', 'threads'] or {}['executor:=%s is not valid; valid: inline | threads | (empty: inline in lockstep, threads in real time)' % executor])"/>
+  <arg name="check_executor_lockstep" value="$(eval executor != 'inline' or str(lockstep).lower() in ['true', '1'] or {}['executor:=inline needs lockstep; in real time (realtime:=true or lockstep:=false) use executor:=threads'])"/>
   <arg name="check_booleans" value="$(eval [b for b in booleans.split() if b.split('=', 1)[1].lower() not in ['true', 'false', '1', '0']] == [] or {}['%s: not a boolean; valid: true | false' % ', '.join([b.replace('=', ':=', 1) for b in booleans.split() if b.split('=', 1)[1].lower() not in ['true', 'false', '1', '0']])])"/>
   <!-- A number: float() accepts it and it is finite (x == x rules out nan, abs < inf rules out inf). -->
   <arg name="numbers_bad" value="$(eval ' '.join([p.replace('=', ':=', 1) for p in positive.split() if p.split('=', 1)[1].lstrip('+-').replace('.', '', 1).replace('e', '', 1).replace('-', '', 1).replace('+', '', 1).isdigit() == False or not (0 &lt; float(p.split('=', 1)[1]) &lt; float('inf'))]))"/>

@@ -48,6 +48,8 @@ CASES = {
     "bad_boolean": ("crazyflie.launch", ["realtime:=yes"], "realtime:=yes: not a boolean; valid: true | false"),
     "bad_number": ("push_interaction.launch", ["duration:=-5"], "duration:=-5: must be a finite number > 0"),
     "bad_transport": ("mavlink_bridge.launch", ["transport:=tcp"], "transport:=tcp is not valid; valid: udp | serial"),
+    "bad_executor": ("flight.launch", ["executor:=fast"], "executor:=fast is not valid; valid: inline | threads"),
+    "inline_realtime": ("flight.launch", ["realtime:=true", "executor:=inline"], "executor:=inline needs lockstep"),
     "bad_quad_slot": ("quad_vs_hex.launch", ["quad:=hexarotor_tilted"],
                       "quad:=hexarotor_tilted is not a quadrotor; valid: crazyflie_x | crazyflie_plus"),
 }
