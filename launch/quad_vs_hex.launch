@@ -112,6 +112,7 @@
       settle_after: 8.0
       output_dir: $(arg output_dir)
       title: quad_vs_hex
+      await_push: true
       manager: /$(arg manager)
     </rosparam>
   </node>
