@@ -25,6 +25,9 @@
   <arg name="rviz" default="false"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="flight_manager"/>
+  <!-- The simulator stops stepping at stop_after s (default: once the recorders have closed their
+       bags; scripts/screenshot_rviz.sh freezes the scene with it). -->
+  <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05)"/>
 
   <include file="$(find aerial_phri)/launch/include/validate_args.launch">
     <arg name="booleans" value="compliant=$(arg compliant) noise=$(arg noise) report=$(arg report) realtime=$(arg realtime) lockstep=$(arg lockstep) rviz=$(arg rviz)"/>
@@ -50,7 +53,7 @@
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
-    <param name="stop_after" value="$(eval float(arg('duration')) + 0.5)"/>
+    <param name="stop_after" value="$(arg stop_after)"/>
     <rosparam subst_value="true">
       vehicles:
         - name: hex
@@ -98,8 +101,10 @@
   <!-- One report for both namespaces. Its per-push lines take one push list and one stiffness,
        and the two vehicles have their own, so it scores deviations only; the per-push figures of
        both vehicles (displacement vs F/K) are checked by test/ros/launch/quad_vs_hex.test. -->
+  <!-- false: a test reads the report's files after it (the report then does not end the launch) -->
+  <arg name="report_required" default="true"/>
   <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report" output="screen"
-        required="true" launch-prefix="/usr/bin/python3" clear_params="true">
+        required="$(arg report_required)" launch-prefix="/usr/bin/python3" clear_params="true">
     <param name="compliant" value="$(arg compliant)"/>
     <rosparam subst_value="true">
       namespaces: [hex, quad]

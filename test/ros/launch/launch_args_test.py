@@ -48,9 +48,18 @@ CASES = {
     "bad_boolean": ("crazyflie.launch", ["realtime:=yes"], "realtime:=yes: not a boolean; valid: true | false"),
     "bad_number": ("push_interaction.launch", ["duration:=-5"], "duration:=-5: must be a finite number > 0"),
     "bad_transport": ("mavlink_bridge.launch", ["transport:=tcp"], "transport:=tcp is not valid; valid: udp | serial"),
+    "bad_executor": ("flight.launch", ["executor:=fast"], "executor:=fast is not valid; valid: inline | threads"),
+    "inline_realtime": ("flight.launch", ["realtime:=true", "executor:=inline"], "executor:=inline needs lockstep"),
     "bad_quad_slot": ("quad_vs_hex.launch", ["quad:=hexarotor_tilted"],
                       "quad:=hexarotor_tilted is not a quadrotor; valid: crazyflie_x | crazyflie_plus"),
 }
+
+
+def launch_path(name):
+    """The file of `roslaunch aerial_phri NAME`, by its full path: under ctest the package is
+    found twice (install space and source tree), which `roslaunch PKG FILE` refuses."""
+    pkg = subprocess.check_output(["rospack", "find", "aerial_phri"], universal_newlines=True).strip()
+    return os.path.join(pkg, "launch", name)
 
 
 def free_port():
@@ -66,7 +75,7 @@ def run_case(name):
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://localhost:%d" % free_port()
     env["ROS_HOME"] = tempfile.mkdtemp(prefix="launch_args_")
-    cmd = ["roslaunch", "aerial_phri", launch] + args
+    cmd = ["roslaunch", launch_path(launch)] + args
     print("requirement: a bad launch argument stops roslaunch with a non-zero exit code and lists the valid values")
     print("$ " + " ".join(cmd))
     p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
