@@ -6,7 +6,7 @@ name: hover_and_reorient
 vehicle: hexarotor_tilted
 end_time: 80.0
 attitude_step_duration: 0.3          # s, (0, 0.3]: every attitude step is smoothed over this
-# The 0.3 s steps are issue 4's requirement (each angle at 90 % within 1.0 s, yaw 1.2 s); they
+# The 0.3 s steps are this scenario's attitude-response requirement (each angle at 90 % within 1.0 s, yaw 1.2 s); they
 # ask the rotors briefly for more torque than they have (the yaw step ~20x its envelope), which the
 # allocator clips for a few tenths of a second. Keep the timing: the trajectory node only warns.
 envelope_stretch: false

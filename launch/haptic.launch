@@ -15,7 +15,8 @@
      quad_lateral (force | moment), haptic_start (s sim), lockstep (default: true when scripted),
      noise, recorder (a test's Python recorder answers recorder/ack), virtual_environment (false:
      no virtual_environment node; someone else publishes haptic/wrench_desired, not awaited),
-     rviz (reserved, no effect). -->
+     rviz (true: rviz with rviz/haptic.rviz for the hexarotor, rviz/quad.rviz for the Crazyflie;
+     the hand, its force and the virtual walls drawn by scripts/haptic_markers.py). -->
 <launch>
   <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x"/>
   <!-- Bad values stop roslaunch with the valid ones listed (the pattern of include/validate_args.launch). -->
@@ -49,7 +50,8 @@
   <arg name="ve_participant" if="$(arg virtual_environment)"
        value=", {name: virtual_environment, topic: haptic/wrench_desired, node: /$(arg manager), required: false}"/>
   <arg name="ve_participant" unless="$(arg virtual_environment)" value=""/>
-  <arg name="rviz" default="false" doc="reserved: rviz is added by the rviz configs"/>
+  <arg name="rviz" default="false" doc="true: watch it in rviz"/>
+  <arg name="rviz_config" value="$(eval 'haptic' if ns == 'hex' else 'quad')"/>
   <arg name="hand_participant" if="$(arg scripted)" value=", {name: hand, topic: hand/ack, required: false}"/>
   <arg name="hand_participant" unless="$(arg scripted)" value=""/>
   <arg name="recorder_participant" if="$(arg recorder)" value=", {name: recorder, topic: recorder/ack, required: false}"/>
@@ -57,11 +59,11 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+  <node clear_params="true" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
+  <node clear_params="true" pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
         output="screen" required="true">
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
@@ -81,7 +83,7 @@
   </node>
 
   <group ns="$(arg ns)">
-    <node pkg="nodelet" type="nodelet" name="controller"
+    <node clear_params="true" pkg="nodelet" type="nodelet" name="controller"
           args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
@@ -97,20 +99,34 @@
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
       <remap from="reference" to="reference/nominal"/>
     </node>
-    <node if="$(arg virtual_environment)" pkg="nodelet" type="nodelet" name="virtual_environment"
+    <node clear_params="true" if="$(arg virtual_environment)" pkg="nodelet" type="nodelet" name="virtual_environment"
           args="load aerial_phri/virtual_environment /$(arg manager)" output="screen" required="true">
       <rosparam command="load" file="$(arg environment_file)"/>
       <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
     </node>
-    <node pkg="nodelet" type="nodelet" name="trajectory"
+    <node clear_params="true" pkg="nodelet" type="nodelet" name="trajectory"
           args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
       <param name="timeline" value="$(find aerial_phri)/config/timeline_haptic.yaml"/>
       <param name="state_source" value="/$(arg manager)"/>
     </node>
-    <node if="$(arg scripted)" pkg="aerial_phri" type="haptic_hand.py" name="hand" output="screen"
+    <node clear_params="true" if="$(arg scripted)" pkg="aerial_phri" type="haptic_hand.py" name="hand" output="screen"
           launch-prefix="/usr/bin/python3">
       <rosparam command="load" file="$(arg environment_file)"/>
       <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
     </node>
+  </group>
+  <!-- rviz:=true: the vehicle, its wrench arrows and references (include/rviz_vehicle.launch), the
+       hand with the force it feels and the virtual walls (scripts/haptic_markers.py). -->
+  <group if="$(arg rviz)">
+    <include file="$(find aerial_phri)/launch/include/rviz_vehicle.launch">
+      <arg name="ns" value="$(arg ns)"/>
+      <arg name="vehicle" value="$(arg vehicle)"/>
+    </include>
+    <node clear_params="true" ns="$(arg ns)" pkg="aerial_phri" type="haptic_markers.py" name="haptic_markers"
+          launch-prefix="/usr/bin/python3">
+      <rosparam command="load" file="$(arg environment_file)"/>
+    </node>
+    <node clear_params="true" pkg="rviz" type="rviz" name="rviz"
+          args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"/>
   </group>
 </launch>

@@ -411,7 +411,7 @@ def write_csv(run, path):
 
 
 # --- figures --------------------------------------------------------------------------------------
-XYZ_COLORS = ["tab:red", "tab:blue", "tab:green"]  # seed-thesis colours: x/roll red, y/pitch blue, z/yaw green
+XYZ_COLORS = ["tab:red", "tab:blue", "tab:green"]  # the thesis's colours: x/roll red, y/pitch blue, z/yaw green
 
 
 def _pyplot():

@@ -17,7 +17,7 @@ PKGS=(
   libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libstd-srvs-dev
   libtrajectory-msgs-dev libros-rosgraph-msgs-dev
   python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-std-msgs
-  python3-std-srvs python3-trajectory-msgs python3-rosgraph-msgs
+  python3-std-srvs python3-trajectory-msgs python3-rosgraph-msgs python3-visualization-msgs
   python3-rosbag python3-rospy python3-yaml python3-numpy python3-matplotlib
   ros-robot-state-publisher topic-tools librosbag-dev libtopic-tools-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev

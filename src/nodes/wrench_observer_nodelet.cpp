@@ -14,7 +14,6 @@ class WrenchObserverNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      // One queue, run by one thread at a time (inline_executor.h), so callbacks never overlap.
       ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
       // All its callbacks on one queue: the inline simulator's thread runs them, else a thread of its own.
       inline_ = InlineExecutor::join(getName(), &nh, &pnh);
