@@ -30,7 +30,7 @@
   <arg name="quadrotor_laws" value="cascaded_pid geometric"/>
   <arg name="fully_actuated_laws" value="feedback_linearization super_twisting"/>
   <arg name="observers" value="momentum acceleration none"/>
-  <arg name="timelines" value="hover hover_and_reorient six_dof_tracking push_interaction crazyflie quad_vs_hex_hex quad_vs_hex_quad"/>
+  <arg name="timelines" value="hover hover_and_reorient six_dof_tracking push_interaction crazyflie quad_vs_hex_hex quad_vs_hex_quad haptic"/>
 
   <arg name="vehicles" value="$(arg fully_actuated) $(arg quadrotors)"/>
   <arg name="check_vehicle" value="$(eval vehicle in vehicles.split() or {}['vehicle:=%s is not a vehicle; valid: %s' % (vehicle, ' | '.join(vehicles.split()))])"/>
