@@ -2,9 +2,9 @@
 """Writes the shipped vehicle descriptions urdf/*.urdf (plain URDF, no xacro).
 
 The URDFs are the single source of every physical parameter; this script only exists so the
-rotor geometry (seed 000 eq. 6.2-6.7 / DESIGN.md) is computed, not typed. Run it after editing
+rotor geometry (Rajappa's thesis eq. 6.2-6.7) is computed, not typed. Run it after editing
 the tables below:  /usr/bin/python3 scripts/dev/generate_vehicle_urdfs.py
-Each rotor link's frame is the propeller frame F_Pi of seed 000: z = thrust axis a_i, so the
+Each rotor link's frame is the propeller frame F_Pi of Rajappa's thesis: z = thrust axis a_i, so the
 joint's <axis> is 0 0 1 and a_i = R(origin rpy) e_z.
 """
 import math
@@ -105,7 +105,7 @@ def write(name, header, body, rotors, shared, base_visual, prop_radius):
 def crazyflie(layout):
     arm = 0.046
     if layout == "plus":
-        # seed 001: r1 = (r,0,0), r2 = (0,-r,0), r3 = (-r,0,0), r4 = (0,r,0); motors 1, 3 ccw.
+        # the haptic-interface paper: r1 = (r,0,0), r2 = (0,-r,0), r3 = (-r,0,0), r4 = (0,r,0); motors 1, 3 ccw.
         lam = [0.0, -90.0, 180.0, 90.0]
         spins = [1, -1, 1, -1]
     else:
@@ -122,14 +122,14 @@ def crazyflie(layout):
                   rotor_inertia=5.0e-8,
                   source="kf, omega range, time constant: RotorPy crazyflie_params (kf from 14.5 g thrust at "
                          "2500 rad/s). km = 0.005964552 m * kf = 1.372e-10: Foerster 2015's identified "
-                         "torque-to-thrust ratio (DESIGN.md's 7.8e-10 would be a 0.034 m ratio, 6x the "
+                         "torque-to-thrust ratio (RotorPy's 7.8e-10 would be a 0.034 m ratio, 6x the "
                          "measured one; RotorPy calls its k_drag 'mostly made up'). rotor_inertia: our "
                          "ESTIMATE for a 46 mm propeller (~0.25 g) plus a 7 mm coreless motor rotor")
-    header = ["Crazyflie-class quadrotor, '%s' layout (DESIGN.md vehicles table)." % layout,
+    header = ["Crazyflie-class quadrotor, '%s' layout (README, vehicle descriptions)." % layout,
               "Mass 0.030 kg (RotorPy). Inertia: the diagonal of Foerster 2015's identified tensor, Ixx 1.657e-5,",
-              "Iyy 1.666e-5, Izz 2.926e-5 kg m^2 (DESIGN.md's 1.43e-5/1.43e-5/2.89e-5 violates the triangle",
+              "Iyy 1.666e-5, Izz 2.926e-5 kg m^2 (the often-quoted 1.43e-5/1.43e-5/2.89e-5 violates the triangle",
               "inequality Ixx + Iyy >= Izz, so no rigid body has it). Arm 0.046 m (92 mm motor spacing, Foerster).",
-              "Rotor positions and numbering: %s." % ("seed 001 (lambda = 0, -90, 180, 90 deg)" if layout == "plus"
+              "Rotor positions and numbering: %s." % ("'Flying robots used as haptic interfaces' (lambda = 0, -90, 180, 90 deg)" if layout == "plus"
                                                       else "rotors at +-45 deg as the real Crazyflie"),
               "spin = +1: rotor angular velocity along +axis (ccw seen from above)."]
     write("crazyflie_" + layout, header, (0.030, 1.657e-5, 1.666e-5, 2.926e-5), rotors, shared,
@@ -154,20 +154,20 @@ def main():
     crazyflie("plus")
     crazyflie("x")
     tilted("hexarotor_tilted", 6, 0.355, 0.436332, 0.261799, (2.925, 0.099, 0.098, 0.191),
-           ["Fully-actuated tilted-propeller hexarotor, seed 000 Table 5.2 (Rajappa 2015).",
+           ["Fully-actuated tilted-propeller hexarotor, Rajappa's thesis Table 5.2 (Rajappa et al., ICRA 2015).",
             "m 2.925 kg, I = diag(0.099, 0.098, 0.191) kg m^2, L 0.355 m, alpha 0.436332 rad, beta 0.261799 rad.",
             "lambda_i = (i-1) 60 deg, p_i = Rz(lambda_i) (L,0,0), a_i = Rz(lambda_i) Rx(alpha_i) Ry(beta) e_z,",
             "alpha_i = +alpha, -alpha, ... from rotor 0, spins +1, -1, ... (cond([F;H]) 5.4; with all alpha",
             "of one sign hover would need negative thrust)."],
-           "Table 5.2 kf = 1.27e-3, km = 2.45e-5 are per (rev/s)^2 (DESIGN.md errata): divided by (2 pi)^2. "
-           "Speed limits 15-120 rev/s (Fig. 5.14) = 94.2-754 rad/s. Motor time constant 0.03 s (DESIGN.md). "
+           "Table 5.2 kf = 1.27e-3, km = 2.45e-5 are per (rev/s)^2 (read per (rad/s)^2 they would need 0.8 m propellers): divided by (2 pi)^2. "
+           "Speed limits 15-120 rev/s (Fig. 5.14) = 94.2-754 rad/s. Motor time constant 0.03 s. "
            "rotor_inertia 1.7e-4 kg m^2 is an ESTIMATE for a 12-inch propeller plus motor bell, not a measurement.")
     tilted("octorotor_tilted", 8, 0.40, 0.35, 0.20, (3.6, 0.13, 0.13, 0.24),
-           ["Generic n = 8 non-coplanar multirotor (seed 000 ch. 6, eq. 6.2-6.7): an EXAMPLE airframe, not a",
+           ["Generic n = 8 non-coplanar multirotor (Rajappa's thesis ch. 6, eq. 6.2-6.7): an EXAMPLE airframe, not a",
             "measured vehicle. lambda_i = i 45 deg, L 0.40 m, alpha_i = +-0.35 rad alternating, beta 0.20 rad,",
             "spins alternating; mass 3.6 kg and inertia diag(0.13, 0.13, 0.24) kg m^2 chosen for a frame",
             "of this size. Redundant (n > 6): hover is the minimum-norm solution."],
-           "same motors and propellers as hexarotor_tilted (seed 000 Table 5.2 in SI; rotor_inertia an estimate).")
+           "same motors and propellers as hexarotor_tilted (Rajappa's thesis Table 5.2 in SI; rotor_inertia an estimate).")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@
 //    damps velocity and body rate and its position/attitude stiffness adds nothing the hand would
 //    feel -- the hand (and the virtual environment's springs) position the vehicle, as in seed
 //    001's pseudostatics where the hand constrains the vehicle;
-//  - renders the haptic/wrench_desired stamped t_{k-1} through HapticRenderer (seed 001
+//  - renders the haptic/wrench_desired stamped t_{k-1} through HapticRenderer (the haptic-interface paper
 //    pseudostatics, docs/conventions.md's corrected signs): the rotors add F and tau = M + P x F,
 //    fed to the law as a compensation wrench (the law's own weight model carries the vehicle);
 //    a quadrotor renders only the components of renderedMask() (published, latched, on
@@ -83,7 +83,7 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
            hp.handle_point_B.x(), hp.handle_point_B.y(), hp.handle_point_B.z(), mask.data.c_str());
   if (!haptic_->unrenderedNames().empty())
     ROS_WARN("multirotor_controller: haptic: %s is underactuated (thrust along body z only): %s of %s are NOT "
-             "rendered (`%s` = %s; seed 001 pseudostatics: f_x OR m_y, f_y OR m_x)", law_->name().c_str(),
+             "rendered (`%s` = %s; the pseudostatics of Flying robots used as haptic interfaces: f_x OR m_y, f_y OR m_x)", law_->name().c_str(),
              haptic_->unrenderedNames().c_str(), haptic_sub_.getTopic().c_str(),
              pnh.resolveName("haptic_quad_lateral").c_str(), lateral.c_str());
 }

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < r.controllable_axes.size(); ++k)
       y << (k ? ", " : "") << r.controllable_axes[k];
     y << "]\n";
-    y << "# cond(J) at hover, seed 000 eq. 6.7, over the " << r.rank << " non-zero singular values\n";
+    y << "# cond(J) at hover, Rajappa's thesis eq. 6.7, over the " << r.rank << " non-zero singular values\n";
     y << "condition: " << num(r.condition_J) << "\n";
     y << "condition_allocation: " << num(r.condition_allocation) << "\n";
     y << "hover_feasible: " << (r.hover_feasible() ? "true" : "false") << "\n";

@@ -27,7 +27,7 @@ Eigen::Vector3d sumOfMoments(const VehicleParams& p, const Eigen::VectorXd& omeg
 }  // namespace
 
 TEST(QuadAllocation, TorquesAreSumOfMomentsNotTheSeedsSigns) {
-  // Given seed 001's + layout (r1 = (r,0,0), r2 = (0,-r,0), r3 = (-r,0,0), r4 = (0,r,0)), z up.
+  // Given the haptic-interface paper's + layout (r1 = (r,0,0), r2 = (0,-r,0), r3 = (-r,0,0), r4 = (0,r,0)), z up.
   const VehicleParams p = loadVehicle("crazyflie_plus");
   const double r = p.rotors[0].position_B.norm();
   const double kf = p.rotors[0].kf, km = p.rotors[0].km;
@@ -36,7 +36,7 @@ TEST(QuadAllocation, TorquesAreSumOfMomentsNotTheSeedsSigns) {
   Om << 1500.0, 1700.0, 1900.0, 2100.0;
   const Vector6d w = AllocationMatrix(p).wrench(Om.cwiseAbs2());
   // When: rotor speeds differ. Then: tau_x = r kf (W4^2 - W2^2), tau_y = r kf (W3^2 - W1^2)
-  // (seed 001 prints r(f2 - f4), r(f1 - f3): the opposite signs).
+  // (the haptic-interface paper prints r(f2 - f4), r(f1 - f3): the opposite signs).
   EXPECT_NEAR(w(3), r * kf * (Om(3) * Om(3) - Om(1) * Om(1)), 1e-12);
   EXPECT_NEAR(w(4), r * kf * (Om(2) * Om(2) - Om(0) * Om(0)), 1e-12);
   EXPECT_GT(w(3), 0.0);  // rotor 4 (on +y, left) faster lifts the left side: a +x torque
@@ -181,7 +181,7 @@ TEST(OctorotorAllocation, RedundantHoverIsMinimumNormAndPositive) {
 }
 
 TEST(DecouplingMatrix, JMapsSquaredSpeedsToAccelerations) {
-  // seed 000 eq. 6.6-6.7: (p_ddot; omega_dot) = f + J u; check against Newton-Euler directly.
+  // Rajappa's thesis eq. 6.6-6.7: (p_ddot; omega_dot) = f + J u; check against Newton-Euler directly.
   const VehicleParams p = loadVehicle("hexarotor_tilted");
   const AllocationMatrix alloc(p);
   const Eigen::Matrix3d R = rotationFromRollPitchYaw(0.1, -0.2, 0.7);

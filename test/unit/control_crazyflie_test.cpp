@@ -1,4 +1,4 @@
-// Crazyflie-class quadrotor, 0.5 m position steps (seed 001 experiments 1-2), closed loop:
+// Crazyflie-class quadrotor, 0.5 m position steps (the haptic-interface paper experiments 1-2), closed loop:
 // 500 Hz control, 1 kHz rk4Step with the motor model (time constant 0.072 s), one-period delay.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Fully-actuated hexarotor, hover and reorient (seed 000 §5.7.1), closed loop: 500 Hz control,
+// Fully-actuated hexarotor, hover and reorient (Rajappa's thesis §5.7.1), closed loop: 500 Hz control,
 // 1 kHz rk4Step with the motor model (0.03 s), one-period command delay, noise-free.
 // Attitude steps are smoothed over 0.3 s with a minimum-jerk profile, as the trajectory node does.
 #include <gtest/gtest.h>
@@ -97,7 +97,7 @@ TEST(ControlHexarotor, HoverAndReorientShippedGains) {
   }
 }
 
-// Seed 000 Table 5.2 gains as published still fly the manoeuvre, more slowly (reported).
+// Rajappa's thesis Table 5.2 gains as published still fly the manoeuvre, more slowly (reported).
 TEST(ControlHexarotor, Table52GainsAreStableButSlower) {
   const FeedbackLinearizationGains t = FeedbackLinearizationGains::table52();
   GainMap g;

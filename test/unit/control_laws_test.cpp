@@ -44,7 +44,7 @@ TEST(ControlAttitudeError, ClosedForms) {
 }
 
 // Given the vehicle at rest on its reference, every law asks for exactly m g of thrust and no
-// torque (the equilibrium of seed 000 eq. 6.6 / Lee eq. 15).
+// torque (the equilibrium of Rajappa's thesis eq. 6.6 / Lee eq. 15).
 TEST(ControlLaws, HoverEquilibrium) {
   for (const std::string& law : controllerLawNames()) {
     const VehicleParams p = test::loadVehicle(vehicleFor(law));

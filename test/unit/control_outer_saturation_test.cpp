@@ -89,7 +89,7 @@ TEST(ControlOuterSaturation, CommandedAccelerationBoundedAndIntegralHeld) {
   EXPECT_LE(a_c.x(), a_max.x() + 1e-9);
   EXPECT_LE(std::abs(a_c.y()), a_max.y() + 1e-9);
   EXPECT_NEAR(a_c.y() / a_c.x(), 0.5, 1e-9);  // the direction is kept
-  // Near the reference nothing saturates and the law is the plain PID of seed 000 §5.3.
+  // Near the reference nothing saturates and the law is the plain PID of Rajappa's thesis §5.3.
   r.p_W = Eigen::Vector3d(0.01, 0, 1);
   ASSERT_TRUE(c.update(x, r, 0.002));
   EXPECT_FALSE(c.outerLoopSaturated());

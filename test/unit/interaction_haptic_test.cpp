@@ -1,6 +1,6 @@
 // Flying haptic interface core against hand computations: the virtual environment (wall, 6-DoF
 // spring, viscous field, their sum, saturation, finite differences, bad input, validation) and
-// the haptic renderer (seed 001 pseudostatics with docs/conventions.md's corrected signs: the
+// the haptic renderer (the haptic-interface paper pseudostatics with docs/conventions.md's corrected signs: the
 // hand feels M = tau - P x F; hexarotor all six, quadrotor f_z, m_z and f_x/f_y OR m_y/m_x).
 #include <cmath>
 #include <limits>

@@ -13,7 +13,7 @@
 
 namespace aerial_phri {
 
-/// Standard gravity used everywhere unless a world overrides it, m/s^2 (seed 000 Table 5.2).
+/// Standard gravity used everywhere unless a world overrides it, m/s^2 (Rajappa's thesis Table 5.2).
 constexpr double kGravity = 9.81;
 
 /// [v]x: the skew-symmetric matrix with hat(a) * b == a.cross(b).

@@ -3,7 +3,7 @@
  * @file allocator.h
  * @brief Desired body wrench -> rotor speeds, shared by every law.
  *
- * u = A_W^+ w with A = [F; H] (seed 000 eq. 6.2-6.7; Rajappa, Ryll, Buelthoff, Franchi ICRA 2015
+ * u = A_W^+ w with A = [F; H] (Rajappa's thesis eq. 6.2-6.7; Rajappa, Ryll, Buelthoff, Franchi ICRA 2015
  * eq. 4-6), u_i = Omega_i^2 in (rad/s)^2, A_W^+ = W^-1 A^T (A W^-1 A^T)^-1 the weighted
  * pseudo-inverse (rotor weights W matter only for n > 6). Rank-deficient vehicles (a coplanar
  * quadrotor: rank 4, no lateral force) use the rows they can control: A's row space is found by

@@ -83,10 +83,10 @@ struct GeometricGains {
 };
 
 /**
- * @brief feedback_linearization (fully actuated): seed 000 §5.3. Outer loops
+ * @brief feedback_linearization (fully actuated): Rajappa's thesis §5.3. Outer loops
  *        a_c = a_d - kd e_v - kp e_p - ki int e_p and alpha_c = omega_dot_d - kd e_omega - kp e_R
- *        - ki int e_R, then exact inversion with J (seed 000 eq. 6.6-6.7).
- *        Seed 000 Table 5.2: K_p1 (kd) = diag(8, 8, 5), K_p2 (kp) = diag(10, 10, 10),
+ *        - ki int e_R, then exact inversion with J (Rajappa's thesis eq. 6.6-6.7).
+ *        Rajappa's thesis Table 5.2: K_p1 (kd) = diag(8, 8, 5), K_p2 (kp) = diag(10, 10, 10),
  *        K_p3 (ki) = diag(1, 1, 2), K_R1 (kd) = diag(14, 16, 12), K_R2 (kp) = diag(30, 37, 20),
  *        K_R3 (ki) = diag(4, 8, 5). The defaults here are the shipped (faster) gains.
  */
@@ -121,7 +121,7 @@ struct FeedbackLinearizationGains {
   /// the law rejects an applied torque with the rotors' authority rather than I * alpha_max.
   Eigen::Vector3d attitude_alpha_max_hold{20.0, 20.0, 15.0};
 
-  /// Seed 000 Table 5.2 as published (the config hexarotor_tilted_table52_*.yaml).
+  /// Rajappa's thesis Table 5.2 as published (the config hexarotor_tilted_table52_*.yaml).
   static FeedbackLinearizationGains table52();
   std::string validate() const;
   std::string fromMap(const GainMap& values);
@@ -131,7 +131,7 @@ struct FeedbackLinearizationGains {
  * @brief super_twisting (fully actuated): adaptive super-twisting sliding mode per DoF on
  *        s = e_v + lambda e_p (world) and s = e_omega + lambda e_R (body), Shtessel, Taleb, Plestan,
  *        Automatica 2012, eq. 4 and 8 (gain law), as applied by Rajappa, Masone, Buelthoff,
- *        Stegagno, ICRA 2016 (seed 000 ch. 4 and 6), on top of the same exact linearisation.
+ *        Stegagno, ICRA 2016 (Rajappa's thesis ch. 4 and 6), on top of the same exact linearisation.
  *        v = -k1 |s|^1/2 sign(s) + z, dz/dt = -k2 sign(s), k2 = 2 epsilon k1 (departures from
  *        the paper are listed in super_twisting_controller.cpp).
  */

@@ -2,15 +2,15 @@
 /**
  * @file feedback_linearization_controller.h
  * @brief Exact feedback linearisation and decoupling for a fully-actuated multirotor
- *        (seed 000 §5.3, with J of eq. 6.7), PID-type outer loops on position and attitude error.
+ *        (Rajappa's thesis §5.3, with J of eq. 6.7), PID-type outer loops on position and attitude error.
  *
- * Seed 000 eq. 6.6: (p_ddot_W; omega_dot_B) = f + J u, J = blkdiag(R/m, I^-1) [F; H]. With the
+ * Rajappa's thesis eq. 6.6: (p_ddot_W; omega_dot_B) = f + J u, J = blkdiag(R/m, I^-1) [F; H]. With the
  * commanded accelerations (a_c, alpha_c), u = J^-1 ((a_c; alpha_c) - f) linearises and decouples
  * the six DoF. J^-1 = [F; H]^-1 blkdiag(m R^T, I), so this law outputs the wrench
  *   force_B  = m R^T (a_c + g e_z)                    (drift f: gravity)
  *   torque_B = I alpha_c + omega x I omega             (drift f: gyroscopic term of eq. 6.4)
  * and Allocator applies [F; H]^-1 (its pseudo-inverse equals the inverse for n = 6): the same u.
- *   a_c     = a_d - Kd e_v - Kp e_p - Ki int e_p        (seed 000 Table 5.2: K_p1, K_p2, K_p3)
+ *   a_c     = a_d - Kd e_v - Kp e_p - Ki int e_p        (Rajappa's thesis Table 5.2: K_p1, K_p2, K_p3)
  *             computed as PX4's PositionControl does, so that it can be saturated:
  *             v_sp = sat(v_d - Kp/Kd e_p, v_max), a_c = sat(a_d - Kd (v - v_sp) - Ki int e_p, a_max)
  *   alpha_c = omega_dot_ff - Kd e_omega - Kp e_R - Ki int e_R   (K_R1, K_R2, K_R3)

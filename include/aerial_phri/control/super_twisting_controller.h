@@ -2,8 +2,8 @@
 /**
  * @file super_twisting_controller.h
  * @brief Adaptive super-twisting sliding-mode control of a fully-actuated multirotor
- *        (seed 000 ch. 4 and 6; Rajappa, Masone, Buelthoff, Stegagno, ICRA 2016), on the exact
- *        linearisation of FeedbackLinearizationController (the same J of seed 000 eq. 6.7).
+ *        (Rajappa's thesis ch. 4 and 6; Rajappa, Masone, Buelthoff, Stegagno, ICRA 2016), on the exact
+ *        linearisation of FeedbackLinearizationController (the same J of Rajappa's thesis eq. 6.7).
  *
  * After linearisation every DoF is a double integrator with a lumped perturbation d (model
  * error, external wrench): e_ddot = v + d. Per DoF (3 position axes, world; 3 attitude axes,

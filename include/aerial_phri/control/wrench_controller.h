@@ -35,7 +35,7 @@ class WrenchController {
   /// integrators and adaptive gains hold (the demand they would grow is not being produced).
   void setAllocationSaturated(bool saturated) { allocation_saturated_ = saturated; }
   /**
-   * Disturbance feedback (seed 001: the acceleration-based estimate fed back to the controller):
+   * Disturbance feedback (the haptic-interface paper: the acceleration-based estimate fed back to the controller):
    * an estimated external wrench acting on the vehicle that the law cancels. force_W (N, world,
    * at the CoM) is subtracted from the force the law demands *before* it derives thrust direction
    * and attitude from it (so an underactuated law tilts against it); torque_B (N m, body) is

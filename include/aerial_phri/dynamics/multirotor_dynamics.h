@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file multirotor_dynamics.h
- * @brief Rigid-body + rotor model of a multirotor (seed 000 eq. 6.2-6.6, seed 001's Newton-Euler
+ * @brief Rigid-body + rotor model of a multirotor (Rajappa's thesis eq. 6.2-6.6, the haptic-interface paper's Newton-Euler
  *        equations with docs/conventions.md's errata), shared by simulator, observer and controllers.
  *
  * Terms (docs/conventions.md "signs"), body frame at the CoM, for rotor i with speed Omega_i:

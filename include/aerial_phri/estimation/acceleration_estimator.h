@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file acceleration_estimator.h
- * @brief Acceleration-based disturbance estimator of seed 001 ("We added a disturbance estimator
+ * @brief Acceleration-based disturbance estimator of the haptic-interface paper ("We added a disturbance estimator
  *        ... observes the quadrotor acceleration and calculates the inertial forces via inverse
  *        dynamics ... the difference between the estimated forces and the controller input
  *        forces ... is then filtered"), with the seed's Newton-Euler equations and docs/conventions.md's

@@ -1,18 +1,18 @@
 #pragma once
 /**
  * @file haptic_renderer.h
- * @brief Haptic rendering of the flying haptic interface (seed 001, pseudostatics): from the
+ * @brief Haptic rendering of the flying haptic interface (the haptic-interface paper, pseudostatics): from the
  *        wrench the vehicle shall exert ON THE HAND at the handle point, the wrench the rotors
  *        must add on the vehicle (at the CoM, body frame) on top of what the flight law demands
  *        (the law carries the vehicle's own weight).
  *
- * Pseudostatics (seed 001, corrected in docs/conventions.md): with the hand at rest the rotors'
+ * Pseudostatics (the haptic-interface paper, corrected in docs/conventions.md): with the hand at rest the rotors'
  * extra force F and torque tau balance the hand's reaction, so the hand feels F and the couple
  * M = tau - P x F, P the handle point (body, from the CoM). Hence tau = M + P x F.
  *
  *  - Fully actuated (rank [F; H] = 6, e.g. the tilted hexarotor): all six components.
  *  - Quadrotor (thrust only along body z): f_z and m_z always; the lateral pairs are coupled
- *    (seed 001: "f_y OR m_x; f_x OR m_y"), chosen by QuadLateral:
+ *    (the haptic-interface paper: "f_y OR m_x; f_x OR m_y"), chosen by QuadLateral:
  *      kForce (default): f_x, f_y rendered; the vehicle tilts its thrust towards them (the flight
  *        law's force includes them) and the rotors add the lever torque P x F so the handle
  *        force balances: tau = (-p_z f_y, p_z f_x, m_z) for P = (0, 0, p_z). Needs a grip that

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file virtual_environment.h
- * @brief The virtual world of the flying haptic interface (seed 001, "flying robots used as
+ * @brief The virtual world of the flying haptic interface (the haptic-interface paper, "flying robots used as
  *        haptic interfaces"): turns the hand's pose and velocity into the wrench the vehicle
  *        shall exert ON THE HAND, at the handle point, in the world frame (the sign of
  *        `haptic/wrench_desired`, docs/conventions.md).

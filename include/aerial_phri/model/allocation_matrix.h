@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file allocation_matrix.h
- * @brief The 6 x n map from squared rotor speeds to the body wrench, [F; H] (seed 000 eq. 6.2-6.7).
+ * @brief The 6 x n map from squared rotor speeds to the body wrench, [F; H] (Rajappa's thesis eq. 6.2-6.7).
  *
  * u = (Omega_1^2 ... Omega_n^2), (rad/s)^2. [F; H] u = (force_B [N]; torque_B [N m]) at the CoM,
  * body frame, with column i = (kf_i a_i ; p_i x kf_i a_i - s_i km_i a_i). For tilted rotors this
@@ -28,7 +28,7 @@ class AllocationMatrix {
   /// H: torque per unit u, N m/(rad/s)^2, 3 x n, body frame.
   Eigen::Matrix3Xd H() const { return A_.bottomRows<3>(); }
 
-  /// J = blkdiag(R_W_B / m, I^-1) [F; H] (seed 000 eq. 6.7): maps u to (p_ddot_W, omega_dot_B)
+  /// J = blkdiag(R_W_B / m, I^-1) [F; H] (Rajappa's thesis eq. 6.7): maps u to (p_ddot_W, omega_dot_B)
   /// minus the drift; mass in kg, inertia in kg m^2 about the CoM in the body frame.
   Matrix6Xd J(const Eigen::Matrix3d& R_W_B, double mass, const Eigen::Matrix3d& inertia) const;
 

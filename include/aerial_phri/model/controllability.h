@@ -21,7 +21,7 @@ extern const std::array<const char*, 6> kWrenchAxisNames;
 struct ControllabilityReport {
   int n = 0;                 ///< rotors
   int rank = 0;              ///< rank of [F; H] (numerical, relative tolerance 1e-9)
-  /// cond(J) at hover (seed 000 eq. 6.7, R = I): sigma_max / sigma_min over the `rank` non-zero
+  /// cond(J) at hover (Rajappa's thesis eq. 6.7, R = I): sigma_max / sigma_min over the `rank` non-zero
   /// singular values (for a quadrotor: of its 4 controllable DoF).
   double condition_J = 0.0;
   double condition_allocation = 0.0;  ///< the same for [F; H] itself (mixed units N, N m)

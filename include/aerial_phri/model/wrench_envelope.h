@@ -3,7 +3,7 @@
  * @file wrench_envelope.h
  * @brief The set of body wrenches the rotors can produce within their speed limits,
  *        {[F; H] u : u_min <= u <= u_max} (allocation of Rajappa et al., ICRA 2015, eq. (4)-(6);
- *        seed 000 eq. 6.2-6.7), and how much of it a reference motion demands.
+ *        Rajappa's thesis eq. 6.2-6.7), and how much of it a reference motion demands.
  *
  * A reference (p, R, omega, alpha, a) needs the body wrench (Newton-Euler, body frame FLU)
  *   force_B  = R^T m (a + g e_z)                         (e_z up: gravity is -g e_z)

@@ -1,5 +1,5 @@
 #pragma once
-// Private to the fully-actuated laws: the exact feedback linearisation and decoupling of seed 000
+// Private to the fully-actuated laws: the exact feedback linearisation and decoupling of Rajappa's thesis
 // eq. 6.6-6.7, written once. Given the commanded linear acceleration a_c (m/s^2, world) and angular
 // acceleration alpha_c (rad/s^2, body), the body wrench that produces them on the controller's
 // model: wrench = blkdiag(m R^T, I) ((a_c; alpha_c) - f), f = (-g e_z; -I^-1 (omega x I omega)),

@@ -19,7 +19,7 @@ bool FeedbackLinearizationController::computeWrench(const ControlState& x,
                                                     const ControlReference& r, double dt,
                                                     BodyWrench* wrench) {
   const FeedbackLinearizationGains& g = gains_;
-  // Position loop (world): PID-type outer loop of seed 000 §5.3 (K_p1 D, K_p2 P, K_p3 I), written
+  // Position loop (world): PID-type outer loop of Rajappa's thesis §5.3 (K_p1 D, K_p2 P, K_p3 I), written
   // in the cascaded form of PX4's PositionControl so that it can be saturated:
   //   v_sp = sat(v_d - (kp / kd) e_p, v_max),  a_c = sat(a_d - kd (v - v_sp) - ki int e_p, a_max)
   // (with the feedback part of v_sp on a braking curve, detail::saturatedVelocitySetpoint)

@@ -12,7 +12,7 @@ namespace detail {
 /// of m g: a thrust demand near zero must not turn a tiny horizontal residual into a full tilt.
 constexpr double kMinVerticalFraction = 0.3;
 
-/// A quadrotor cannot hold a roll/pitch while holding position (seed 001): only the heading of
+/// A quadrotor cannot hold a roll/pitch while holding position (the haptic-interface paper): only the heading of
 /// R_ref is tracked. True if R_ref asks for a tilt the law will ignore.
 inline bool asksForTilt(const Eigen::Matrix3d& R_ref) { return tiltAngle(R_ref) > 1e-3; }
 

@@ -29,7 +29,7 @@ void AdaptiveSuperTwisting::reset() {
 //   beta      = 2 epsilon alpha (+ constant terms, below)
 // with alpha = k1, beta = k2, v = z here; mu > 0 is their boundary layer: inside it the gain
 // decreases, so it is not overestimated ("non-overestimating", their abstract). Applied per DoF
-// to a multirotor as in Rajappa, Masone, Buelthoff, Stegagno, ICRA 2016 (seed 000 ch. 4 and 6).
+// to a multirotor as in Rajappa, Masone, Buelthoff, Stegagno, ICRA 2016 (Rajappa's thesis ch. 4 and 6).
 // (The search corpus held only the paper's abstract and introduction; the law is the one their
 // §3 states and that the multirotor papers quote.)
 //
@@ -139,7 +139,7 @@ bool SuperTwistingController::computeWrench(const ControlState& x, const Control
     for (int i = 0; i < 3; ++i) channel_[3 + i].advance(s_R_(i), dt);
   }
 
-  // The same exact inversion as feedback_linearization (seed 000 eq. 6.6-6.7).
+  // The same exact inversion as feedback_linearization (Rajappa's thesis eq. 6.6-6.7).
   *wrench = detail::exactLinearization(mass_, inertia_, x, r, a_c, alpha_c, compensation_force_W_,
                                        compensation_torque_B_);
   R_c_ = r.R_W_B;  // fully actuated: the commanded attitude is the reference's

@@ -78,7 +78,7 @@ bool HapticRenderer::update() {
         (!mask_[3 + i] && std::abs(desired_couple_B_(i)) > 1e-9))
       dropped_ = true;
   }
-  // Pseudostatics (seed 001, corrected: docs/conventions.md): the hand feels the rotors' extra
+  // Pseudostatics (the haptic-interface paper, corrected: docs/conventions.md): the hand feels the rotors' extra
   // force F and the couple M = tau - P x F, so tau = M + P x F.
   rotor_force_B_ = rendered_force_B_;
   rotor_torque_B_ = rendered_couple_B_ + params_.handle_point_B.cross(rendered_force_B_);

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest, seed 001 Table 7 side by side (disturbance_feedback.test): two Crazyflies in one
+"""rostest, the haptic-interface paper Table 7 side by side (disturbance_feedback.test): two Crazyflies in one
 lockstep world, /fb with the controller's disturbance feedback from the acceleration-based
 observer, /nofb without; the same world-x impulse (0.3 N for 20 ms) and step (0.03 N held 5 s).
 As the seed: the peak-to-peak x displacement of each response (max - min of x - x_hover over the
@@ -61,7 +61,7 @@ class DisturbanceFeedbackTest(unittest.TestCase):
         fb, nofb = res["fb"], res["nofb"]
         dec_i = (nofb["imp"] - fb["imp"]) / nofb["imp"]
         dec_s = (nofb["step"] - fb["step"]) / nofb["step"]
-        print("\nTable No.7 (seed 001) side by side: Crazyflie, acceleration-based estimator, model 10 % light")
+        print("\nTable No.7 (the haptic-interface paper) side by side: Crazyflie, acceleration-based estimator, model 10 % light")
         print("S.No  Disturbance            Peak to peak w/ feedback  w/o feedback  Percent decrease with feedback")
         print("1     Impulse 0.3 N, 20 ms   %.4f m                  %.4f m      %.1f %% (requirement >= %.0f %%; seed 0.1259 / 0.1678: 24.97 %%)"
               % (fb["imp"], nofb["imp"], 100 * dec_i, 100 * rospy.get_param("~min_impulse_decrease")))
