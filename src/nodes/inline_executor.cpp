@@ -29,6 +29,8 @@ class InlineExecutor::Member {
   std::string name;
   ros::CallbackQueue queue;
   std::mutex service;  // held by whoever runs the queue's callbacks: one thread at a time
+  bool gone = false;   // guarded by service: the participant is being destroyed, never run it again
+  std::atomic<bool> left{false};
   std::mutex wait_mutex;
   std::condition_variable wait_cv;
   std::atomic<bool> running{true};
@@ -42,6 +44,8 @@ class InlineExecutor::Member {
 };
 
 InlineExecutor::Membership::~Membership() { InlineExecutor::instance().leave(member_); }
+
+void InlineExecutor::Membership::detach() { InlineExecutor::instance().leave(member_); }
 
 ros::CallbackQueue* InlineExecutor::Membership::queue() { return &member_->queue; }
 
@@ -70,6 +74,7 @@ std::unique_ptr<InlineExecutor::Membership> InlineExecutor::join(const std::stri
 }
 
 void InlineExecutor::leave(const std::shared_ptr<Member>& m) {
+  if (m->left.exchange(true)) return;  // detach() already did
   m->running.store(false);
   m->notify();
   m->wake();
@@ -82,6 +87,11 @@ void InlineExecutor::leave(const std::shared_ptr<Member>& m) {
     }
   }
   generation_.fetch_add(1, std::memory_order_release);
+  // The claimer's thread may hold an older snapshot with this member, and may be inside one of its
+  // callbacks right now (a nodelet unloaded mid-run): wait for that callback to return, and mark
+  // the member so that nobody runs its queue again before the participant is destroyed.
+  std::lock_guard<std::mutex> g(m->service);
+  m->gone = true;
 }
 
 void InlineExecutor::fallbackLoop(Member* m) {
@@ -161,6 +171,10 @@ int InlineExecutor::serviceAvailable() {
     if (m->queue.isEmpty()) continue;
     // Held by its fallback thread (during or just after a stall): that thread runs it.
     if (!m->service.try_lock()) continue;
+    if (m->gone) {
+      m->service.unlock();
+      continue;
+    }
     progress_.fetch_add(1, std::memory_order_release);  // odd: inside this member's callbacks
     m->queue.callAvailable();
     progress_.fetch_add(1, std::memory_order_release);

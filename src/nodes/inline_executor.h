@@ -56,6 +56,10 @@ class InlineExecutor {
     Membership(const Membership&) = delete;
     Membership& operator=(const Membership&) = delete;
     ros::CallbackQueue* queue();
+    /// Leaves the registry now and waits until no thread runs this member's callbacks any more;
+    /// none will again. Call it before destroying the participant whose callbacks are on the
+    /// queue (a nodelet unloaded during a run); the queue itself lives until this handle goes.
+    void detach();
 
    private:
     std::shared_ptr<Member> member_;

@@ -25,6 +25,16 @@ namespace aerial_phri {
 
 template <class Participant>
 class ParticipantNodelet : public nodelet::Nodelet {
+ public:
+  /// Unloaded (a killed loader, the end of a run): the nodelet manager waits for callbacks on the
+  /// nodelet's own queues only, not on the inline executor's, so first make sure the simulator's
+  /// thread is out of (and stays out of) this participant's callbacks, then destroy it, then its
+  /// queue (its subscriptions still refer to it while they shut down).
+  ~ParticipantNodelet() override {
+    if (inline_) inline_->detach();
+    participant_.reset();
+  }
+
  protected:
   explicit ParticipantNodelet(const char* name) : name_(name) {}
 
