@@ -13,7 +13,7 @@ endif()
 
 # The inline lockstep executor's registry (src/nodes/inline_executor.*, docs/executor.md): one
 # shared library, so every nodelet library of a manager process sees the same registry.
-add_library(aerial_phri_inline_executor SHARED src/nodes/inline_executor.cpp)
+add_library(aerial_phri_inline_executor SHARED src/nodes/inline_executor.cpp src/nodes/lockstep_topic.cpp)
 target_include_directories(aerial_phri_inline_executor PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(aerial_phri_inline_executor PUBLIC ${catkin_LIBRARIES})
 install(TARGETS aerial_phri_inline_executor

@@ -75,10 +75,10 @@ AdmittanceShaper::AdmittanceShaper(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   admittance_->setCompliant(false);  // until engage_after
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  reference_pub_ = nh_.advertise<trajectory_msgs::MultiDOFJointTrajectory>(topics::kReference, 10);
-  nominal_sub_ = nh_.subscribe(topics::kReferenceNominal, 20, &AdmittanceShaper::onNominal, this, hints);
-  estimate_sub_ = nh_.subscribe(topics::kWrenchEstimate, 20, &AdmittanceShaper::onEstimate, this, hints);
-  odometry_sub_ = nh_.subscribe(topics::kOdometry, 10, &AdmittanceShaper::onOdometry, this, hints);
+  reference_pub_ = LockstepPublisher<trajectory_msgs::MultiDOFJointTrajectory>(nh_, topics::kReference, 10);
+  nominal_sub_ = LockstepSubscriber::subscribe(nh_, topics::kReferenceNominal, 20, &AdmittanceShaper::onNominal, this, hints);
+  estimate_sub_ = LockstepSubscriber::subscribe(nh_, topics::kWrenchEstimate, 20, &AdmittanceShaper::onEstimate, this, hints);
+  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &AdmittanceShaper::onOdometry, this, hints);
   if (wait_for_tare_)
     bias_sub_ = nh_.subscribe(topics::kWrenchBias, 2, &AdmittanceShaper::onBias, this, hints);
   compliant_srv_ = pnh.advertiseService("compliant", &AdmittanceShaper::onCompliant, this);

@@ -44,6 +44,7 @@
 
 #include "aerial_phri/interaction/admittance.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
+#include "lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -89,11 +90,12 @@ class AdmittanceShaper {
   bool fully_actuated_ = true;
   std::string ns_;  // for messages
 
-  ros::Subscriber odometry_sub_, nominal_sub_, estimate_sub_, bias_sub_;
+  LockstepSubscriber odometry_sub_, nominal_sub_, estimate_sub_;  // lockstep topics (lockstep_topic.h)
+  ros::Subscriber bias_sub_;                                        // latched
   bool wait_for_tare_ = false;  // stay stiff until the observer published wrench/bias
   bool have_bias_ = false;
   ros::Time bias_stamp_;
-  ros::Publisher reference_pub_;
+  LockstepPublisher<trajectory_msgs::MultiDOFJointTrajectory> reference_pub_;
   ros::ServiceServer compliant_srv_;
   ros::WallTimer wait_timer_;
   bool waiting_ = false;  // wait_timer_ armed for the pending state

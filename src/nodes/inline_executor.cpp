@@ -6,6 +6,8 @@
 #include <boost/make_shared.hpp>
 #include <ros/console.h>
 
+#include "lockstep_topic.h"
+
 namespace aerial_phri {
 
 namespace {
@@ -126,6 +128,7 @@ bool InlineExecutor::claim(const std::string& by) {
     stalled_.store(false);
     progress_.store(0);
     claimed_.store(true, std::memory_order_release);
+    LockstepTopics::setActive(true);  // lockstep topics hand messages over directly from now on
     for (const auto& m : members_) m->wake();  // out of callAvailable(timeout): park now
   }
   snapshot_generation_ = ~0ull;
@@ -145,6 +148,7 @@ void InlineExecutor::release() {
   }
   watchdog_cv_.notify_all();
   if (watchdog_.joinable()) watchdog_.join();
+  LockstepTopics::setActive(false);
   claimed_.store(false, std::memory_order_release);
   stalled_.store(false);
   wakeAll();

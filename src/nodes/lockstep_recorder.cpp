@@ -71,15 +71,15 @@ LockstepRecorder::LockstepRecorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
     throw std::runtime_error("`" + pnh.resolveName("bag") + "` = '" + bag_path_ + "' cannot be written: " + e.what());
   }
   open_ = true;
-  ack_pub_ = nh_.advertise<geometry_msgs::PointStamped>(ack, 100);
+  ack_pub_ = LockstepPublisher<geometry_msgs::PointStamped>(nh_, ack, 100);
   done_pub_ = nh_.advertise<std_msgs::String>("recorder/done", 1, true);
   for (size_t i = 0; i < topics_.size(); ++i) {
     // Deep queues: lockstep bounds the backlog to about one period, this only absorbs bursts.
-    topics_[i].sub = nh_.subscribe<topic_tools::ShapeShifter>(
-        topics_[i].name, 10000,
+    topics_[i].sub = LockstepSubscriber::subscribe<topic_tools::ShapeShifter>(
+        nh_, topics_[i].name, 10000,
         boost::function<void(const ros::MessageEvent<topic_tools::ShapeShifter const>&)>(
             [this, i](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) { onMessage(i, e); }),
-        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+        ros::TransportHints().tcpNoDelay());
   }
   ROS_INFO("lockstep_recorder: %zu topic(s) -> %s, answering %s on %s%s", topics_.size(), bag_path_.c_str(),
            state.c_str(), nh_.resolveName(ack).c_str(), stop_after_ > 0.0 ? " (closes at stop_after)" : "");

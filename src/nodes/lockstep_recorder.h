@@ -32,7 +32,10 @@
 
 #include <ros/ros.h>
 #include <rosbag/bag.h>
+#include <geometry_msgs/PointStamped.h>
 #include <topic_tools/shape_shifter.h>
+
+#include "lockstep_topic_shape_shifter.h"
 
 namespace aerial_phri {
 
@@ -50,7 +53,7 @@ class LockstepRecorder {
     bool have_last = false;
     ros::Time last_stamp;
     uint64_t written = 0, duplicates = 0;
-    ros::Subscriber sub;
+    LockstepSubscriber sub;  // lockstep_topic.h: handed over directly when the simulator runs inline
   };
   void onMessage(size_t topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& event);
   void close(const char* why);
@@ -61,7 +64,8 @@ class LockstepRecorder {
   bool open_ = false;
   double stop_after_ = 0.0;
   std::vector<Topic> topics_;
-  ros::Publisher ack_pub_, done_pub_;
+  LockstepPublisher<geometry_msgs::PointStamped> ack_pub_;  // the lockstep answer
+  ros::Publisher done_pub_;
 };
 
 }  // namespace aerial_phri

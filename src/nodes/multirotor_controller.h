@@ -55,6 +55,9 @@
 #include "aerial_phri/interaction/haptic_renderer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 #include "multirotor_controller_params.h"
+#include <aerial_phri/RotorSpeeds.h>
+
+#include "lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -141,7 +144,7 @@ class MultirotorController {
   std::unique_ptr<WrenchController> law_;
   std::unique_ptr<Allocator> allocator_;
   std::unique_ptr<ReferenceLimits> limits_;
-  ros::Subscriber odometry_sub_, imu_sub_, reference_sub_, estimate_sub_;
+  LockstepSubscriber odometry_sub_, imu_sub_, reference_sub_, estimate_sub_;  // lockstep_topic.h
   // Haptic mode: the renderer, its input buffer (wrench on the hand; world or body frame).
   struct HapticWrench {
     ros::Time stamp;
@@ -149,14 +152,14 @@ class MultirotorController {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   };
   std::unique_ptr<HapticRenderer> haptic_;
-  ros::Subscriber haptic_sub_;
+  LockstepSubscriber haptic_sub_;
   ros::Publisher haptic_mask_pub_;
   std::deque<HapticWrench> haptic_wrenches_;  // newest last
   Input haptic_in_;
   bool haptic_engaged_ = false, haptic_stale_ = false;
   // Is the hand holding? The accelerometer feels the hand's reaction (multirotor_controller_haptic.cpp).
   void onHapticImu(const sensor_msgs::ImuConstPtr& msg);
-  ros::Subscriber haptic_imu_sub_;
+  LockstepSubscriber haptic_imu_sub_;
   std::deque<std::pair<ros::Time, Eigen::Vector3d>> haptic_imu_;  // specific force, m/s^2, body
   bool haptic_held_ = true, have_hand_force_ = false;
   Eigen::Vector3d hand_force_B_ = Eigen::Vector3d::Zero();     // N, on the vehicle, low-passed
@@ -168,7 +171,8 @@ class MultirotorController {
   ros::Time haptic_imu_stamp_;  // the IMU sample the hand force estimate last used
   Eigen::Vector3d rotor_force_lag_B_ = Eigen::Vector3d::Zero();  // N: the law's force through the motor lag
   ros::Time haptic_release_stamp_;  // last take-hold / let-go (no change within kHapticDwell)
-  ros::Publisher command_pub_, status_pub_, attitude_pub_;
+  LockstepPublisher<aerial_phri::RotorSpeeds> command_pub_;  // the lockstep answer (lockstep_topic.h)
+  ros::Publisher status_pub_, attitude_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer watchdog_;
   std::string base_frame_;  // "<ns>/base_link"

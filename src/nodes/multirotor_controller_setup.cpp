@@ -148,16 +148,16 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
 
   // --- topics and services ------------------------------------------------------------------
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  command_pub_ = nh_.advertise<aerial_phri::RotorSpeeds>(topics::kMotorCommand, 10);
+  command_pub_ = LockstepPublisher<aerial_phri::RotorSpeeds>(nh_, topics::kMotorCommand, 10);
   if (params_.publish_attitude_thrust)
     attitude_pub_ = nh_.advertise<aerial_phri::AttitudeThrust>(topics::kAttitudeThrust, 10);
   status_pub_ = nh_.advertise<std_msgs::String>(topics::kControllerStatus, 1, true);
-  reference_sub_ = nh_.subscribe(topics::kReference, 10, &MultirotorController::onReference, this, hints);
+  reference_sub_ = LockstepSubscriber::subscribe(nh_, topics::kReference, 10, &MultirotorController::onReference, this, hints);
   if (params_.disturbance_feedback)
-    estimate_sub_ = nh_.subscribe(topics::kWrenchEstimate, 10, &MultirotorController::onEstimate,
+    estimate_sub_ = LockstepSubscriber::subscribe(nh_, topics::kWrenchEstimate, 10, &MultirotorController::onEstimate,
                                   this, hints);
-  imu_sub_ = nh_.subscribe(topics::kImu, 10, &MultirotorController::onImu, this, hints);
-  odometry_sub_ = nh_.subscribe(topics::kOdometry, 10, &MultirotorController::onOdometry, this, hints);
+  imu_sub_ = LockstepSubscriber::subscribe(nh_, topics::kImu, 10, &MultirotorController::onImu, this, hints);
+  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &MultirotorController::onOdometry, this, hints);
   if (params_.haptic) setupHaptic(pnh);
   takeoff_srv_ = nh_.advertiseService(topics::kTakeoff, &MultirotorController::onTakeoff, this);
   land_srv_ = nh_.advertiseService(topics::kLand, &MultirotorController::onLand, this);

@@ -63,12 +63,12 @@ void MultirotorSim::setupIo() {
     io.frame = c.name + "/base_link";
     io.commands = sim::RotorCommandQueue(static_cast<size_t>(max_queued_commands_), command_timeout_ns_);
     ros::NodeHandle vnh(nh_, c.name);
-    io.odom = vnh.advertise<nav_msgs::Odometry>("odometry", 10);
-    io.imu = vnh.advertise<sensor_msgs::Imu>("imu", 10);
-    io.measured = vnh.advertise<aerial_phri::RotorSpeeds>("motor_speed/measured", 10);
-    io.joints = vnh.advertise<sensor_msgs::JointState>("joint_states", 10);
-    io.wrench = vnh.advertise<geometry_msgs::WrenchStamped>("wrench/true", 10);
-    io.hand_wrench = vnh.advertise<geometry_msgs::WrenchStamped>("hand/wrench", 10);
+    io.odom = LockstepPublisher<nav_msgs::Odometry>(vnh, "odometry", 10);
+    io.imu = LockstepPublisher<sensor_msgs::Imu>(vnh, "imu", 10);
+    io.measured = LockstepPublisher<aerial_phri::RotorSpeeds>(vnh, "motor_speed/measured", 10);
+    io.joints = LockstepPublisher<sensor_msgs::JointState>(vnh, "joint_states", 10);
+    io.wrench = LockstepPublisher<geometry_msgs::WrenchStamped>(vnh, "wrench/true", 10);
+    io.hand_wrench = LockstepPublisher<geometry_msgs::WrenchStamped>(vnh, "hand/wrench", 10);
     const int vi = static_cast<int>(i);
     io.reject_push = rejectIndex(c.name + "/push");
     io.reject_hand = rejectIndex(c.name + "/hand/pose");
@@ -83,9 +83,10 @@ void MultirotorSim::setupIo() {
   using CommandEvent = ros::MessageEvent<aerial_phri::RotorSpeeds const>;
   using AnswerEvent = ros::MessageEvent<AnyStamped const>;
   auto subscribeCommand = [this](ros::NodeHandle& vnh, int pi) {
-    return vnh.subscribe<aerial_phri::RotorSpeeds>(
-        "motor_speed/command", 10, boost::function<void(const CommandEvent&)>([this, pi](const CommandEvent& e) { onCommand(pi, e); }),
-        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    return LockstepSubscriber::subscribe<aerial_phri::RotorSpeeds>(
+        vnh, "motor_speed/command", 10,
+        boost::function<void(const CommandEvent&)>([this, pi](const CommandEvent& e) { onCommand(pi, e); }),
+        ros::TransportHints().tcpNoDelay());
   };
   for (size_t k = 0; k < participants_.size(); ++k) {
     Participant& p = participants_[k];
@@ -96,9 +97,9 @@ void MultirotorSim::setupIo() {
       io_[p.vehicle].has_command_participant = true;
       p.sub = subscribeCommand(vnh, pi);
     } else {
-      p.sub = vnh.subscribe<AnyStamped>(
-          p.topic, 10, boost::function<void(const AnswerEvent&)>([this, pi](const AnswerEvent& e) { onAnyAnswer(pi, e); }),
-          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+      p.sub = LockstepSubscriber::subscribe<AnyStamped>(
+          vnh, p.topic, 10, boost::function<void(const AnswerEvent&)>([this, pi](const AnswerEvent& e) { onAnyAnswer(pi, e); }),
+          ros::TransportHints().tcpNoDelay());
     }
   }
   // Vehicles without a command participant still take (validated) commands from anyone

@@ -59,6 +59,7 @@
 #include "aerial_phri/sim/lockstep_barrier.h"
 #include "aerial_phri/sim/ode_world.h"
 #include "aerial_phri/sim/rotor_command_queue.h"
+#include "lockstep_topic.h"
 #include "multirotor_sim_any_stamped.h"
 
 namespace aerial_phri {
@@ -93,11 +94,16 @@ class MultirotorSim {
     int barrier_index = -1;  // -1: not awaited (the "(anyone)" command subscription)
     int reject_index = 0;
     int64_t last_answer_ns = -1;  // stamp of the last counted answer (later copies: duplicates)
-    ros::Subscriber sub;
+    LockstepSubscriber sub;
   };
   struct VehicleIo {
     std::string name, frame;  // frame: "<name>/base_link"
-    ros::Publisher odom, imu, measured, joints, wrench, hand_wrench;
+    // The state: lockstep topics (lockstep_topic.h), handed to this process's participants directly.
+    LockstepPublisher<nav_msgs::Odometry> odom;
+    LockstepPublisher<sensor_msgs::Imu> imu;
+    LockstepPublisher<aerial_phri::RotorSpeeds> measured;
+    LockstepPublisher<sensor_msgs::JointState> joints;
+    LockstepPublisher<geometry_msgs::WrenchStamped> wrench, hand_wrench;
     ros::Subscriber push, hand_pose;
     sim::RotorCommandQueue commands;
     bool command_timed_out = false;

@@ -10,10 +10,22 @@
 #include <ros/serialization.h>
 #include <ros/time.h>
 
+#include "lockstep_topic.h"
+
 namespace aerial_phri {
 
 struct AnyStamped {
   ros::Time stamp;
+};
+
+/// A message handed over directly (lockstep_topic.h): only its stamp, no serialization.
+template <>
+struct LockstepConvert<AnyStamped> {
+  static boost::shared_ptr<AnyStamped const> from(const LockstepMessage& m) {
+    auto a = boost::make_shared<AnyStamped>();
+    a->stamp = m.stamp;
+    return a;
+  }
 };
 
 }  // namespace aerial_phri

@@ -46,12 +46,11 @@ TrajectoryPlayer::TrajectoryPlayer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   range("time_jump_tolerance", time_jump_tolerance_, 0.0, 100.0, true);
   if (!state_source_.empty() && state_source_[0] != '/') state_source_ = "/" + state_source_;
   fitToEnvelope(nh_, pnh);
-  reference_pub_ =
-      nh_.advertise<trajectory_msgs::MultiDOFJointTrajectory>(topics::kReferenceNominal, 10);
+  reference_pub_ = LockstepPublisher<trajectory_msgs::MultiDOFJointTrajectory>(nh_, topics::kReferenceNominal, 10);
   takeoff_client_ = nh_.serviceClient<std_srvs::Trigger>(topics::kTakeoff);
   land_client_ = nh_.serviceClient<std_srvs::Trigger>(topics::kLand);
   // Not "tcpNoDelay" by accident: each lockstep period waits on this answer.
-  odometry_sub_ = nh_.subscribe(topics::kOdometry, 10, &TrajectoryPlayer::onOdometry, this,
+  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &TrajectoryPlayer::onOdometry, this,
                                 ros::TransportHints().tcpNoDelay());
   if (state_source_.empty())
     ROS_INFO("trajectory: `%s` is empty: odometry from any publisher is answered",

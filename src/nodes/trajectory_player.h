@@ -43,6 +43,9 @@
 #include <ros/ros.h>
 
 #include "aerial_phri/trajectory/trajectory_generator.h"
+#include <trajectory_msgs/MultiDOFJointTrajectory.h>
+
+#include "lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -59,8 +62,8 @@ class TrajectoryPlayer {
   void fitToEnvelope(ros::NodeHandle& nh, ros::NodeHandle& pnh);
 
   ros::NodeHandle nh_;
-  ros::Subscriber odometry_sub_;
-  ros::Publisher reference_pub_;
+  LockstepSubscriber odometry_sub_;  // lockstep topics (lockstep_topic.h)
+  LockstepPublisher<trajectory_msgs::MultiDOFJointTrajectory> reference_pub_;
   ros::ServiceClient takeoff_client_, land_client_;
   Timeline timeline_;
   std::unique_ptr<TrajectoryGenerator> generator_;  // built at the first state (start position)

@@ -111,8 +111,8 @@ VirtualEnvironmentServer::VirtualEnvironmentServer(ros::NodeHandle nh, ros::Node
   env_.reset(new VirtualEnvironment(loadVirtualEnvironmentParams(pnh, "virtual_environment")));
   answered_.header.frame_id = world_frame_;
 
-  wrench_pub_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kHapticWrenchDesired, 10);
-  odometry_sub_ = nh.subscribe(topics::kOdometry, 10, &VirtualEnvironmentServer::onOdometry, this,
+  wrench_pub_ = LockstepPublisher<geometry_msgs::WrenchStamped>(nh, topics::kHapticWrenchDesired, 10);
+  odometry_sub_ = LockstepSubscriber::subscribe(nh, topics::kOdometry, 10, &VirtualEnvironmentServer::onOdometry, this,
                                ros::TransportHints().tcpNoDelay());
   const VirtualEnvironmentParams& p = env_->params();
   ROS_INFO("virtual_environment: %zu wall(s), spring %s, viscous %.2f N s/m; handle point (%.3f, %.3f, "

@@ -37,6 +37,7 @@
 #include <ros/ros.h>
 
 #include "aerial_phri/interaction/virtual_environment.h"
+#include "lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -58,8 +59,8 @@ class VirtualEnvironmentServer {
   Eigen::Vector3d handle_point_B_ = Eigen::Vector3d::Zero();
   std::string world_frame_ = "world";
   double warn_period_ = 1.0;
-  ros::Subscriber odometry_sub_;
-  ros::Publisher wrench_pub_;
+  LockstepSubscriber odometry_sub_;  // lockstep topics (lockstep_topic.h)
+  LockstepPublisher<geometry_msgs::WrenchStamped> wrench_pub_;
   bool have_answer_ = false;
   ros::Time answered_stamp_;
   geometry_msgs::WrenchStamped answered_;

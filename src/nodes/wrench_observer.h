@@ -38,6 +38,7 @@
 #include <std_srvs/Trigger.h>
 
 #include "aerial_phri/estimation/wrench_observer.h"
+#include "lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -83,8 +84,9 @@ class WrenchObserverNode {
   double stale_timeout_ = 0.05;
   bool use_imu_ = false;
   std::string frame_;
-  ros::Subscriber odometry_sub_, imu_sub_, measured_sub_;
-  ros::Publisher estimate_pub_, bias_pub_;
+  LockstepSubscriber odometry_sub_, imu_sub_, measured_sub_;  // lockstep topics (lockstep_topic.h)
+  LockstepPublisher<geometry_msgs::WrenchStamped> estimate_pub_;
+  ros::Publisher bias_pub_;  // latched
   ros::ServiceServer tare_srv_;
   Stream imu_{"imu", {}}, measured_{"motor_speed/measured", {}};
 

@@ -1,0 +1,279 @@
+#pragma once
+/**
+ * @file lockstep_topic.h
+ * @brief Publishers and subscriptions of the lockstep topics (state, answers) that hand messages
+ *        between the participants of one process directly while the inline executor runs
+ *        (docs/executor.md, "Direct hand-over"), and are plain roscpp otherwise.
+ *
+ * Inline, the simulator's thread runs every participant of its manager; what is left of a period's
+ * cost is roscpp's intra-process path (per message and subscriber: a deserializer, a subscription
+ * queue, the callback queue's locks and condition variable, a message event with its connection
+ * header; an answer the simulator reads only the stamp of is even serialized). While the
+ * simulator holds the InlineExecutor, a LockstepPublisher instead queues its message, as the same
+ * shared pointer, straight on the callback queue of every LockstepSubscriber of its topic in this
+ * process (the queue of the participant that subscribed, so whoever services that participant runs
+ * it, as before), and publishes through roscpp only if someone else subscribes: another process
+ * (rostopic, rviz, a Python recorder, a participant run as a node) or more than one in-process
+ * link. A participant still receives everything other processes publish on the topic through its
+ * roscpp subscription (a foreign publisher is seen and rejected exactly as before); roscpp's
+ * copy of a message already handed over directly is recognised (the same pointer) and dropped.
+ *
+ * The callbacks see the same message and the same publisher name (this process's node name, as
+ * roscpp's intra-process path gives) in either mode, so a run is identical with or without the
+ * direct hand-over (test/ros/executor/executor_identical.test).
+ *
+ * Limit: while the simulator runs inline, a nodelet in its manager that subscribes to a lockstep
+ * topic with a plain ros::Subscriber (not through LockstepSubscriber) gets that topic only while
+ * another process also subscribes to it. Every aerial_phri nodelet subscribes through this header;
+ * a nodelet of your own in the simulator's manager should too (or run with `~executor: threads`).
+ */
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include <boost/function.hpp>
+#include <boost/make_shared.hpp>
+#include <ros/callback_queue_interface.h>
+#include <ros/message_event.h>
+#include <ros/node_handle.h>
+#include <ros/publication.h>
+#include <ros/publisher.h>
+#include <ros/serialization.h>
+#include <ros/subscriber.h>
+#include <ros/this_node.h>
+#include <ros/topic_manager.h>
+
+namespace aerial_phri {
+
+/// A message as a publisher hands it over, type-erased; a subscriber of another type (the
+/// simulator's stamp-only answers, a recorder's ShapeShifter) converts it (LockstepConvert).
+struct LockstepMessage {
+  boost::shared_ptr<void const> msg;
+  const std::type_info* type = nullptr;
+  ros::Time stamp;  // header.stamp
+  uint32_t seq = 0;  // header.seq as roscpp writes it into a serialized copy (the publication's count)
+  bool header_first = false;  // the message starts with its std_msgs/Header (roscpp patches seq only then)
+  const char* datatype = "";
+  const char* md5sum = "";
+  const char* definition = "";
+  uint32_t (*serialized_length)(const void* msg) = nullptr;
+  void (*serialize)(const void* msg, uint8_t* buffer, uint32_t length) = nullptr;
+};
+
+/// How a subscriber of type M takes a message handed over directly: the same object if the types
+/// match; specialised for AnyStamped (multirotor_sim_any_stamped.h) and ShapeShifter
+/// (lockstep_topic_shape_shifter.h). Null: cannot take it (the sink warns once).
+template <class M>
+struct LockstepConvert {
+  static boost::shared_ptr<M const> from(const LockstepMessage& m) {
+    if (!m.type || *m.type != typeid(M)) return {};
+    return boost::static_pointer_cast<M const>(m.msg);
+  }
+};
+
+/// One in-process subscriber of a topic, as the topic's publishers see it.
+class LockstepSink {
+ public:
+  virtual ~LockstepSink() = default;
+  /// Queues the message on the subscriber's callback queue (never runs it here).
+  virtual void deliver(const LockstepMessage& m) = 0;
+};
+
+/// The process-wide table of lockstep topics (lockstep_topic.cpp, in the inline executor's shared
+/// library so every nodelet library of a manager sees the same one).
+class LockstepTopics {
+ public:
+  class Channel;
+  /// The channel of a resolved topic name (created on first use, never freed).
+  static std::shared_ptr<Channel> channel(const std::string& resolved_topic);
+  /// True while a simulator of this process runs its participants inline (InlineExecutor::claim).
+  static bool active();
+  static void setActive(bool on);
+
+  // Channel operations (a Channel's layout stays in the .cpp).
+  static void addSink(Channel& c, LockstepSink* s);
+  static void removeSink(Channel& c, LockstepSink* s);
+  /// Hands m to every sink; returns how many there were (0: nobody in this process listens).
+  static size_t deliver(Channel& c, const LockstepMessage& m);
+  /// Whether msg was handed over directly lately (roscpp's copy of it is then dropped).
+  static bool handedOver(Channel& c, const void* msg);
+};
+
+/// roscpp's publisher plus the direct hand-over (see the file comment).
+template <class M>
+class LockstepPublisher {
+ public:
+  LockstepPublisher() = default;
+  LockstepPublisher(ros::NodeHandle& nh, const std::string& topic, uint32_t queue_size, bool latch = false)
+      : pub_(nh.advertise<M>(topic, queue_size, latch)),
+        channel_(latch ? nullptr : LockstepTopics::channel(nh.resolveName(topic))),
+        publication_(ros::TopicManager::instance()->lookupPublication(pub_.getTopic())) {}
+
+  void publish(const boost::shared_ptr<M const>& msg) const {
+    size_t sinks = 0;
+    if (channel_ && LockstepTopics::active()) {
+      LockstepMessage m;
+      m.msg = msg;
+      m.type = &typeid(M);
+      m.stamp = msg->header.stamp;
+      m.datatype = ros::message_traits::datatype<M>();
+      m.md5sum = ros::message_traits::md5sum<M>();
+      m.definition = ros::message_traits::definition<M>();
+      m.serialized_length = &serializedLength;
+      m.serialize = &serializeInto;
+      m.seq = publication_ ? publication_->getSequence() : 0;
+      m.header_first = ros::message_traits::hasHeader<M>();
+      sinks = LockstepTopics::deliver(*channel_, m);
+    }
+    // The in-process subscribers just got it (their roscpp subscriptions are one intra-process
+    // link); anyone beyond that gets it from roscpp. Skipped, roscpp's sequence still counts the
+    // message (as roscpp does for a message nobody receives), so header.seq is the same either way.
+    if (sinks == 0 || pub_.getNumSubscribers() > 1u)
+      pub_.publish(msg);
+    else if (publication_)
+      publication_->incrementSequence();
+  }
+  void publish(const boost::shared_ptr<M>& msg) const { publish(boost::shared_ptr<M const>(msg)); }
+  void publish(const M& msg) const { publish(boost::make_shared<M const>(msg)); }
+
+  uint32_t getNumSubscribers() const { return pub_.getNumSubscribers(); }
+  std::string getTopic() const { return pub_.getTopic(); }
+  explicit operator bool() const { return static_cast<bool>(pub_); }
+
+ private:
+  static uint32_t serializedLength(const void* msg) {
+    return ros::serialization::serializationLength(*static_cast<const M*>(msg));
+  }
+  static void serializeInto(const void* msg, uint8_t* buffer, uint32_t length) {
+    ros::serialization::OStream s(buffer, length);
+    ros::serialization::serialize(s, *static_cast<const M*>(msg));
+  }
+
+  ros::Publisher pub_;
+  std::shared_ptr<LockstepTopics::Channel> channel_;  // null: latched (roscpp only)
+  ros::PublicationPtr publication_;                   // roscpp's, for its header.seq count
+};
+
+/// roscpp's subscription plus the direct hand-over (see the file comment). Copies share one
+/// subscription, like ros::Subscriber; the last one unsubscribes.
+class LockstepSubscriber {
+ public:
+  LockstepSubscriber() = default;
+
+  template <class M>
+  static LockstepSubscriber subscribe(ros::NodeHandle& nh, const std::string& topic, uint32_t queue_size,
+                                      const boost::function<void(const ros::MessageEvent<M const>&)>& callback,
+                                      const ros::TransportHints& hints = ros::TransportHints()) {
+    LockstepSubscriber s;
+    auto channel = LockstepTopics::channel(nh.resolveName(topic));
+    auto sink = std::make_shared<Sink<M>>(channel, nh.getCallbackQueue(), callback);
+    // roscpp's copy of a message handed over directly: already delivered.
+    boost::function<void(const ros::MessageEvent<M const>&)> from_ros =
+        [channel, callback](const ros::MessageEvent<M const>& e) {
+          if (LockstepTopics::handedOver(*channel, e.getConstMessage().get())) return;
+          callback(e);
+        };
+    s.sub_ = std::make_shared<ros::Subscriber>(nh.subscribe<M>(topic, queue_size, from_ros, ros::VoidConstPtr(), hints));
+    s.sink_ = sink;
+    return s;
+  }
+  /// Member-function callbacks taking the message or its event.
+  template <class M, class T>
+  static LockstepSubscriber subscribe(ros::NodeHandle& nh, const std::string& topic, uint32_t queue_size,
+                                      void (T::*fp)(const boost::shared_ptr<M const>&), T* obj,
+                                      const ros::TransportHints& hints = ros::TransportHints()) {
+    return subscribe<M>(nh, topic, queue_size,
+                        boost::function<void(const ros::MessageEvent<M const>&)>(
+                            [fp, obj](const ros::MessageEvent<M const>& e) { (obj->*fp)(e.getConstMessage()); }),
+                        hints);
+  }
+  template <class M, class T>
+  static LockstepSubscriber subscribe(ros::NodeHandle& nh, const std::string& topic, uint32_t queue_size,
+                                      void (T::*fp)(const ros::MessageEvent<M const>&), T* obj,
+                                      const ros::TransportHints& hints = ros::TransportHints()) {
+    return subscribe<M>(nh, topic, queue_size,
+                        boost::function<void(const ros::MessageEvent<M const>&)>(
+                            [fp, obj](const ros::MessageEvent<M const>& e) { (obj->*fp)(e); }),
+                        hints);
+  }
+
+  uint32_t getNumPublishers() const { return sub_ ? sub_->getNumPublishers() : 0; }
+  std::string getTopic() const { return sub_ ? sub_->getTopic() : std::string(); }
+  void shutdown() {
+    sink_.reset();  // first: no more direct deliveries, pending ones removed from the queue
+    if (sub_) sub_->shutdown();
+    sub_.reset();
+  }
+  explicit operator bool() const { return sub_ && static_cast<bool>(*sub_); }
+
+ private:
+  /// A direct delivery waiting on the subscriber's queue.
+  template <class M>
+  class Call : public ros::CallbackInterface {
+   public:
+    Call(boost::shared_ptr<M const> msg, const boost::function<void(const ros::MessageEvent<M const>&)>* callback,
+         const boost::shared_ptr<ros::M_string>* header)
+        : msg_(std::move(msg)), callback_(callback), header_(header) {}
+    CallResult call() override {
+      // The sink outlives this call: it removes its pending calls (removeByID) before it goes.
+      (*callback_)(ros::MessageEvent<M const>(msg_, *header_, ros::Time::now(), false,
+                                              typename ros::MessageEvent<M const>::CreateFunction()));
+      return Success;
+    }
+
+   private:
+    boost::shared_ptr<M const> msg_;
+    const boost::function<void(const ros::MessageEvent<M const>&)>* callback_;
+    const boost::shared_ptr<ros::M_string>* header_;
+  };
+
+  template <class M>
+  class Sink : public LockstepSink {
+   public:
+    Sink(std::shared_ptr<LockstepTopics::Channel> channel, ros::CallbackQueueInterface* queue,
+         boost::function<void(const ros::MessageEvent<M const>&)> callback)
+        : channel_(std::move(channel)), queue_(queue), callback_(std::move(callback)),
+          header_(boost::make_shared<ros::M_string>()) {
+      // What roscpp's intra-process path gives a callback: this process is the publisher.
+      (*header_)["callerid"] = ros::this_node::getName();
+      (*header_)["type"] = ros::message_traits::datatype<M>();
+      (*header_)["md5sum"] = ros::message_traits::md5sum<M>();
+      LockstepTopics::addSink(*channel_, this);
+    }
+    ~Sink() override {
+      LockstepTopics::removeSink(*channel_, this);
+      queue_->removeByID(reinterpret_cast<uint64_t>(this));
+    }
+    void deliver(const LockstepMessage& m) override {
+      boost::shared_ptr<M const> msg = LockstepConvert<M>::from(m);
+      if (!msg) {
+        warnType(m);
+        return;
+      }
+      queue_->addCallback(boost::make_shared<Call<M>>(std::move(msg), &callback_, &header_),
+                          reinterpret_cast<uint64_t>(this));
+    }
+
+   private:
+    void warnType(const LockstepMessage& m) {
+      if (warned_) return;
+      warned_ = true;
+      ROS_ERROR("lockstep topic: a publisher of this process hands over %s, a subscriber expects %s: not delivered",
+                m.datatype, ros::message_traits::datatype<M>());
+    }
+    std::shared_ptr<LockstepTopics::Channel> channel_;
+    ros::CallbackQueueInterface* queue_;
+    boost::function<void(const ros::MessageEvent<M const>&)> callback_;
+    boost::shared_ptr<ros::M_string> header_;
+    bool warned_ = false;
+  };
+
+  std::shared_ptr<ros::Subscriber> sub_;
+  std::shared_ptr<LockstepSink> sink_;
+};
+
+}  // namespace aerial_phri
