@@ -1,12 +1,15 @@
 // Benchmark participant (nodelet aerial_phri/SimTrivialResponder): answers every vehicle's odometry
 // at once with a constant rotor command stamped like the state, so the lockstep loop's cost is the
-// simulator plus the two hops and nothing else.
+// simulator plus the two hops and nothing else. Through lockstep_topic.h like every aerial_phri
+// participant, so a simulator running inline in the same manager hands it the state directly.
 //   ~vehicles (string list): vehicle namespaces;  ~speeds (list, rad/s): the command (default 6 x 0)
 #include <aerial_phri/RotorSpeeds.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+
+#include "../src/nodes/lockstep_topic.h"
 
 namespace aerial_phri {
 
@@ -19,23 +22,23 @@ class SimTrivialResponder : public nodelet::Nodelet {
     std::vector<double> speeds(6, 0.0);
     pnh.getParam("speeds", speeds);
     for (const std::string& v : vehicles) {
-      ros::Publisher pub = nh.advertise<aerial_phri::RotorSpeeds>(v + "/motor_speed/command", 10);
-      pubs_.push_back(pub);
+      pubs_.emplace_back(nh, v + "/motor_speed/command", 10);
       const size_t i = pubs_.size() - 1;
-      subs_.push_back(nh.subscribe<nav_msgs::Odometry>(
-          v + "/odometry", 10,
-          [this, i, speeds](const nav_msgs::OdometryConstPtr& odom) {
-            auto cmd = boost::make_shared<aerial_phri::RotorSpeeds>();
-            cmd->header.stamp = odom->header.stamp;  // the lockstep answer for t_k
-            cmd->angular_velocities = speeds;
-            pubs_[i].publish(cmd);
-          },
-          ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+      subs_.push_back(LockstepSubscriber::subscribe<nav_msgs::Odometry>(
+          nh, v + "/odometry", 10,
+          boost::function<void(const ros::MessageEvent<nav_msgs::Odometry const>&)>(
+              [this, i, speeds](const ros::MessageEvent<nav_msgs::Odometry const>& e) {
+                auto cmd = boost::make_shared<aerial_phri::RotorSpeeds>();
+                cmd->header.stamp = e.getConstMessage()->header.stamp;  // the lockstep answer for t_k
+                cmd->angular_velocities = speeds;
+                pubs_[i].publish(cmd);
+              }),
+          ros::TransportHints().tcpNoDelay()));
     }
     NODELET_INFO("sim_trivial_responder: answering %zu vehicle(s)", vehicles.size());
   }
-  std::vector<ros::Publisher> pubs_;
-  std::vector<ros::Subscriber> subs_;
+  std::vector<LockstepPublisher<aerial_phri::RotorSpeeds>> pubs_;
+  std::vector<LockstepSubscriber> subs_;
 };
 
 }  // namespace aerial_phri

@@ -10,3 +10,13 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multir
                 aerial_phri_estimation_nodelets aerial_phri_interaction_nodelets aerial_phri_recorder_nodelets)
   endforeach()
 endif()
+
+# The direct hand-over of lockstep topics (src/nodes/lockstep_topic.*): a gtest beside two relay
+# processes (an outside subscriber and an outside publisher).
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(lockstep_topic_test test/ros/lockstep_topic/lockstep_topic.test
+                    test/ros/lockstep_topic/lockstep_topic_test.cpp)
+  target_link_libraries(lockstep_topic_test aerial_phri_inline_executor ${catkin_LIBRARIES})
+  add_dependencies(lockstep_topic_test ${PROJECT_NAME}_generate_messages_cpp)
+endif()
