@@ -154,10 +154,11 @@ void MultirotorSim::publishRejected() {
 void MultirotorSim::writeStats(double wall_s) {
   const double sim_s = periods_ * 1e-9 * static_cast<double>(period_ns_);
   std::vector<double> lat = answer_latency_s_;
-  double median = 0.0, mean = 0.0;
+  double median = 0.0, mean = 0.0, p99 = 0.0;
   if (!lat.empty()) {
-    std::nth_element(lat.begin(), lat.begin() + lat.size() / 2, lat.end());
+    std::sort(lat.begin(), lat.end());
     median = lat[lat.size() / 2];
+    p99 = lat[std::min(lat.size() - 1, lat.size() * 99 / 100)];
     mean = std::accumulate(lat.begin(), lat.end(), 0.0) / lat.size();
   }
   const double period_s = 1e-9 * static_cast<double>(period_ns_);
@@ -165,7 +166,7 @@ void MultirotorSim::writeStats(double wall_s) {
   s << "vehicles: " << io_.size() << "\nparticipants: " << barrier_.size() << "\nsim_time: " << sim_s
     << "\nwall_time: " << wall_s << "\nrealtime_factor: " << (wall_s > 0 ? sim_s / wall_s : 0.0)
     << "\nperiods: " << periods_ << "\nanswer_latency_median_us: " << 1e6 * median
-    << "\nanswer_latency_mean_us: " << 1e6 * mean
+    << "\nanswer_latency_mean_us: " << 1e6 * mean << "\nanswer_latency_p99_us: " << 1e6 * p99
     << "\nceiling_realtime_factor: " << (median > 0 ? period_s / median : 0.0)
     << "\nphysics_us_per_period: " << (periods_ ? 1e6 * step_s_ / periods_ : 0.0)
     << "\nbuild_us_per_period: " << (periods_ ? 1e6 * build_s_ / periods_ : 0.0)
