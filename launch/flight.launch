@@ -43,7 +43,7 @@
   <arg name="admittance" default="false" doc="true: reference = admittance(reference/nominal, wrench/estimate)"/>
   <arg name="disturbance_feedback" default="false" doc="true: the controller subtracts wrench/estimate"/>
   <arg name="compliant" default="true" doc="admittance start mode: true compliant, false stiff"/>
-  <arg name="estimate_topic" default="wrench/estimate" doc="the wrench estimate the admittance and disturbance feedback read"/>
+  <arg name="estimate_topic" default="wrench/estimate" doc="the wrench estimate the admittance reads (and disturbance feedback, unless it is the observer's: then its untared twin)"/>
   <!-- rviz:=true: watch it (rviz/<rviz_config>.rviz; robot_state_publisher spins the rotors). -->
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(eval 'quad' if vehicle.startswith('crazyflie') else 'hex')"/>
@@ -63,6 +63,11 @@
   </include>
 
   <arg name="use_observer" value="$(eval observer != 'none')"/>
+  <!-- Disturbance feedback cancels the observer's untared estimate (the model error included), so
+       the observer's tare, which moves the model error into its bias, does not step the feedback;
+       the admittance reads the tared one (interaction only). Another estimate_topic: both read it. -->
+  <arg name="feedback_estimate_topic"
+       value="$(eval 'wrench/estimate/untared' if use_observer and estimate_topic == 'wrench/estimate' else estimate_topic)"/>
   <!-- Lockstep participants: the controller and the trajectory are required (a missing answer
        stops the run), the observer and the admittance optional (dropped with a warning). -->
   <arg name="observer_participant" if="$(arg use_observer)"
@@ -123,7 +128,7 @@
       <param name="estimate_lockstep" value="$(arg lockstep)"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
       <remap unless="$(arg admittance)" from="reference" to="reference/nominal"/>
-      <remap from="wrench/estimate" to="$(arg estimate_topic)"/>
+      <remap from="wrench/estimate" to="$(arg feedback_estimate_topic)"/>
     </node>
     <node if="$(arg use_observer)" pkg="nodelet" type="nodelet" name="observer"
           args="load aerial_phri/wrench_observer /$(arg manager)" output="screen" clear_params="true">

@@ -32,6 +32,8 @@
       <param name="reference_lockstep" value="$(arg lockstep)"/>
       <param name="estimate_lockstep" value="$(arg lockstep)"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
+      <!-- Disturbance feedback cancels the observer's untared estimate: a tare does not step it. -->
+      <remap from="wrench/estimate" to="wrench/estimate/untared"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="observer" clear_params="true"
           args="load aerial_phri/wrench_observer /$(arg manager)" output="screen">

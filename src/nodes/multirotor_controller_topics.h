@@ -18,6 +18,7 @@ constexpr const char* kTakeoff = "takeoff";                    // std_srvs/Trigg
 constexpr const char* kLand = "land";                          // std_srvs/Trigger
 constexpr const char* kMotorMeasured = "motor_speed/measured";  // aerial_phri/RotorSpeeds
 constexpr const char* kWrenchEstimate = "wrench/estimate";     // WrenchStamped, on the vehicle, CoM, body
+constexpr const char* kWrenchEstimateUntared = "wrench/estimate/untared";  // WrenchStamped, before the tare's bias is removed
 constexpr const char* kWrenchBias = "wrench/bias";             // WrenchStamped, tared bias, CoM, body
 constexpr const char* kTare = "tare";                          // std_srvs/Trigger (observer)
 constexpr const char* kAttitudeThrust = "command/attitude_thrust";  // aerial_phri/AttitudeThrust, out

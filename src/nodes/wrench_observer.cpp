@@ -107,6 +107,7 @@ WrenchObserverNode::WrenchObserverNode(ros::NodeHandle nh, ros::NodeHandle pnh) 
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   estimate_pub_ = LockstepPublisher<geometry_msgs::WrenchStamped>(nh, topics::kWrenchEstimate, 1000);
+  untared_pub_ = LockstepPublisher<geometry_msgs::WrenchStamped>(nh, topics::kWrenchEstimateUntared, 1000);
   bias_pub_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kWrenchBias, 1, true);
   // Deep queues: an observer that is not a declared participant must not drop states.
   measured_sub_ = LockstepSubscriber::subscribe(nh, topics::kMotorMeasured, 100, &WrenchObserverNode::onMeasured, this, hints);
@@ -157,6 +158,7 @@ void WrenchObserverNode::onMeasured(const aerial_phri::RotorSpeedsConstPtr& msg)
 void WrenchObserverNode::onOdometry(const nav_msgs::OdometryConstPtr& msg) {
   const ros::Time stamp = msg->header.stamp;
   if (have_answer_ && stamp == answered_stamp_) {  // republished state: the same answer again
+    untared_pub_.publish(answered_untared_);
     estimate_pub_.publish(answered_);
     return;
   }
@@ -226,7 +228,7 @@ WrenchObserverNode::Resolve WrenchObserverNode::resolve(bool force) {
     else
       AERIAL_PHRI_WARN_THROTTLE(1.0, "wrench_observer (%s): %s at t = %.3f s; estimate zero",
                                 frame_.c_str(), why.c_str(), t.toSec());
-    answer(t, BodyWrench());
+    answer(t, BodyWrench(), BodyWrench());
     return Resolve::kAnswered;
   }
   ObserverMeasurement m = pending_state_;
@@ -246,7 +248,7 @@ WrenchObserverNode::Resolve WrenchObserverNode::resolve(bool force) {
   if (!observer_->update(m, dt)) {
     AERIAL_PHRI_WARN_THROTTLE(1.0, "wrench_observer (%s): %s at t = %.3f s; estimate zero",
                               frame_.c_str(), observer_->rejectReason().c_str(), t.toSec());
-    answer(t, BodyWrench());
+    answer(t, BodyWrench(), BodyWrench());
     return Resolve::kAnswered;
   }
   have_update_ = true;
@@ -262,11 +264,18 @@ WrenchObserverNode::Resolve WrenchObserverNode::resolve(bool force) {
     b->wrench = ros_conv::toWrenchMsg(observer_->bias());
     bias_pub_.publish(b);
   }
-  answer(t, observer_->wrench());
+  answer(t, observer_->wrench(), observer_->raw());
   return Resolve::kAnswered;
 }
 
-void WrenchObserverNode::answer(const ros::Time& t, const BodyWrench& w) {
+void WrenchObserverNode::answer(const ros::Time& t, const BodyWrench& w, const BodyWrench& untared) {
+  // The untared one first: whoever reads it has it when the answer completes the barrier.
+  geometry_msgs::WrenchStampedPtr raw(new geometry_msgs::WrenchStamped);
+  raw->header.stamp = t;
+  raw->header.frame_id = frame_;
+  raw->wrench = ros_conv::toWrenchMsg(untared);
+  untared_pub_.publish(raw);
+  answered_untared_ = raw;
   geometry_msgs::WrenchStampedPtr msg(new geometry_msgs::WrenchStamped);
   msg->header.stamp = t;
   msg->header.frame_id = frame_;

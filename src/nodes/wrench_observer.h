@@ -8,7 +8,9 @@
  * Topics (relative, inside the vehicle namespace): in `odometry`, `motor_speed/measured`, `imu`
  * (acceleration mode only: the momentum observer needs no accelerometer, so a silent IMU does
  * not zero its estimate); out `wrench/estimate` (WrenchStamped, on the vehicle, CoM,
- * `<ns>/base_link`), `wrench/bias` (the removed bias, same frame, latched); service `tare`
+ * `<ns>/base_link`), `wrench/estimate/untared` (the same before the bias is removed: what
+ * disturbance feedback cancels, so a tare does not step it), `wrench/bias` (the removed bias,
+ * same frame, latched); service `tare`
  * (std_srvs/Trigger: average the raw estimate over the next ~tare/window and remove it).
  *
  * Lockstep: exactly one `wrench/estimate` per odometry stamp t_k, computed from the samples
@@ -77,7 +79,8 @@ class WrenchObserverNode {
   /// The sample of `stream` to use for t_k, nullptr = none usable (zero, *why set), or *wait.
   const Sample* pick(const Stream& stream, const ros::Time& t, bool force, bool* wait,
                      std::string* why) const;
-  void answer(const ros::Time& t, const BodyWrench& w);
+  /// Publishes the untared estimate, then the answer (the tared one) for t.
+  void answer(const ros::Time& t, const BodyWrench& w, const BodyWrench& untared);
 
   WrenchObserverParams params_;
   std::unique_ptr<WrenchObserver> observer_;
@@ -85,7 +88,7 @@ class WrenchObserverNode {
   bool use_imu_ = false;
   std::string frame_;
   LockstepSubscriber odometry_sub_, imu_sub_, measured_sub_;  // lockstep topics (lockstep_topic.h)
-  LockstepPublisher<geometry_msgs::WrenchStamped> estimate_pub_;
+  LockstepPublisher<geometry_msgs::WrenchStamped> estimate_pub_, untared_pub_;
   ros::Publisher bias_pub_;  // latched
   ros::ServiceServer tare_srv_;
   Stream imu_{"imu", {}}, measured_{"motor_speed/measured", {}};
@@ -99,7 +102,7 @@ class WrenchObserverNode {
   // Lockstep bookkeeping.
   bool have_answer_ = false;
   ros::Time answered_stamp_;
-  geometry_msgs::WrenchStampedPtr answered_;
+  geometry_msgs::WrenchStampedPtr answered_, answered_untared_;
   bool have_update_ = false;
   ros::Time update_stamp_;  // last stamp the estimator advanced to
 };

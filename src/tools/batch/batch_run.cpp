@@ -132,7 +132,7 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
       m.omega_B = x.omega_B;
       m.rotor_speeds = s.x.rotor_speeds;  // motor_speed/measured (no noise)
       if (acceleration) m.specific_force_B = out.odometry.specific_force_B;  // imu (its gyro = odometry's rate)
-      out.estimate_B = observer->answer(t, m, &out.tared);
+      out.estimate_B = observer->answer(t, m, &out.tared, &out.estimate_untared_B);
     }
     out.reference = admittance ? admittance->answer(t, x.p_W, x.R_W_B) : out.nominal;
 
@@ -147,7 +147,8 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
       if (out.tared) admittance->bias(t);
     }
     controller.reference(t, out.reference);
-    if (observer && sc.controller.disturbance_feedback) controller.estimate(t, out.estimate_B);
+    // Disturbance feedback cancels the untared estimate (flight.launch), so a tare does not step it.
+    if (observer && sc.controller.disturbance_feedback) controller.estimate(t, out.estimate_untared_B);
     // multirotor_sim onCommand: clamp to omega_max, act from t_k + delay.
     Eigen::VectorXd omega = out.command;
     for (int i = 0; i < omega.size(); ++i) omega(i) = std::min(omega(i), sc.vehicle.rotors[i].omega_max);

@@ -39,6 +39,7 @@ struct StateSample {
   TrajectoryPoint nominal;              ///< reference/nominal answering t_k
   TrajectoryPoint reference;            ///< what the controller will fly (admittance output or nominal)
   BodyWrench estimate_B;                ///< wrench/estimate answering t_k (zero without observer)
+  BodyWrench estimate_untared_B;        ///< wrench/estimate/untared: the same before the tare's bias is removed
   Eigen::VectorXd command;              ///< motor_speed/command answering t_k, rad/s
   bool armed = false;
   bool allocation_saturated = false;    ///< the allocator clipped the demand of this answer

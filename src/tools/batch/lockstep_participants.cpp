@@ -213,8 +213,9 @@ LockstepObserver::LockstepObserver(const VehicleParams& model, const WrenchObser
   if (!observer_) throw std::runtime_error("observer: " + error);
 }
 
-BodyWrench LockstepObserver::answer(int64_t t, const ObserverMeasurement& m, bool* tared) {
+BodyWrench LockstepObserver::answer(int64_t t, const ObserverMeasurement& m, bool* tared, BodyWrench* untared) {
   *tared = false;
+  *untared = BodyWrench();
   double dt = have_update_ ? durationSec(t - update_stamp_) : 0.0;
   if (have_update_ && dt > stale_timeout_) {
     observer_->resetEstimator();
@@ -224,6 +225,7 @@ BodyWrench LockstepObserver::answer(int64_t t, const ObserverMeasurement& m, boo
   have_update_ = true;
   update_stamp_ = t;
   *tared = observer_->taredNow();
+  *untared = observer_->raw();
   return observer_->wrench();
 }
 

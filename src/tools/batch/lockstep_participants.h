@@ -132,8 +132,9 @@ class LockstepObserver {
   /// model: the controller's (scaled) model. Throws std::runtime_error with the message.
   LockstepObserver(const VehicleParams& model, const WrenchObserverParams& params, double stale_timeout);
   void requestTare() { observer_->requestTare(); }
-  /// The estimate answering state stamp_ns; *tared: a tare completed with it (wrench/bias sent).
-  BodyWrench answer(int64_t stamp_ns, const ObserverMeasurement& m, bool* tared);
+  /// The estimate answering state stamp_ns; *tared: a tare completed with it (wrench/bias sent);
+  /// *untared: the same before the bias is removed (wrench/estimate/untared).
+  BodyWrench answer(int64_t stamp_ns, const ObserverMeasurement& m, bool* tared, BodyWrench* untared);
   const WrenchObserver& observer() const { return *observer_; }
 
  private:

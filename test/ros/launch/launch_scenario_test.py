@@ -14,6 +14,7 @@ report's bag once the report is done (the launch's own product).
   quad_vs_hex        quad_vs_hex.launch duration:=19: both vehicles in one world, side by side
                      (y = +0.6 / -0.6 m, within 1 cm) hovering 1.2 m apart; the hexarotor's 2 N shove
                      F/K = 6.7 cm, the quadrotor's 0.02 N shove F/K = 4 cm (ratios: ASSERT);
+                     neither drops at the observer's tare (~7.6 s);
                      the report wrote both namespaces
   hover_and_reorient hover_and_reorient.launch duration:=23: hover error from 10 s to 20 s
                      < 1 cm RMS, < 2 cm max; the 0.2 rad roll step at 20 s reaches 90 % in < 1.0 s
@@ -48,7 +49,8 @@ ASSERT = {
     "push_interaction": {"ratio": (0.799, 0.04)},   # measured 53.3 mm of 66.7 mm (0.799), 3 s hold
     "quad_vs_hex": {"hex_ratio": (0.799, 0.04),     # the same as push_interaction: the same physics
                     "quad_ratio": (0.643, 0.06),    # measured 25.7 mm of 40.0 mm (0.643)
-                    "side": 0.01},                  # measured < 1 mm from y = +-0.6 m, z = 1 m
+                    "side": 0.01,                   # measured < 1 mm from y = +-0.6 m, z = 1 m
+                    "tare_dip": 0.015},             # measured 6.3 mm (183 mm when disturbance feedback read the tared estimate)
     "hover_and_reorient": {"e_rms": 0.003, "e_max": 0.008, "rise": 0.7},  # measured 1.8 mm, 4.3 mm, 0.514 s
     "crazyflie": {"overshoot": 0.06, "settle": 1.8},                      # measured 3.0 %, 1.27 s
     "sim": {"fall": 0.005},                                               # measured 0.0 mm
@@ -198,6 +200,17 @@ class LaunchScenario(unittest.TestCase):
             self.assertLess(abs(yh - 0.6), a["side"])
             self.assertLess(abs(yq + 0.6), a["side"])
             self.assertLess(abs(zh - 1.0), a["side"])
+            # The observer's automatic tare (t ~ 7.6 s) moves the 10 %-light model's error into its bias;
+            # disturbance feedback reads the untared estimate, so the quadrotor does not drop there.
+            for name, v in (("hexarotor", hex_), ("quadrotor", quad)):
+                before, after = v.joined(6.0, 7.5), v.joined(7.5, 14.5)
+                self.enough(before, 6.0, 7.5)
+                z0 = sum(r[1][2] for r in before) / len(before)
+                dip = z0 - min(r[1][2] for r in after)
+                print("  %s: largest drop below its hover height from the tare to the pushes %.1f mm (asserted < %.0f mm; "
+                      "the quadrotor dropped 183 mm when disturbance feedback read the tared estimate)"
+                      % (name, 1000 * dip, 1000 * a["tare_dip"]))
+                self.assertLess(dip, a["tare_dip"], name + " drops at the observer's tare")
             self.assert_ratio(self.displacement(hex_, 18.0, 2.0, 30.0), a["hex_ratio"], "hexarotor")
             self.assert_ratio(self.displacement(quad, 18.0, 0.02, 0.5), a["quad_ratio"], "quadrotor")
             self.report_files(["hex_quad_vs_hex*", "quad_quad_vs_hex*"])
