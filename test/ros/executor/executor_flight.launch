@@ -30,7 +30,7 @@
     <param name="bag" value="$(arg bag)"/>
     <param name="stop_after" value="$(arg stop_after)"/>
     <rosparam>
-      topics: [odometry, motor_speed/command, reference/nominal, reference, wrench/estimate, wrench/true]
+      topics: [odometry, motor_speed/command, reference/nominal, reference, wrench/estimate, wrench/estimate/untared, wrench/true]
     </rosparam>
   </node>
 </launch>

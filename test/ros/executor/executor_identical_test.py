@@ -28,7 +28,8 @@ from std_msgs.msg import String
 
 PKG = "aerial_phri"
 NS = "/hex"
-LOOP_TOPICS = ["motor_speed/command", "reference/nominal", "reference", "wrench/estimate", "wrench/true"]
+LOOP_TOPICS = ["motor_speed/command", "reference/nominal", "reference", "wrench/estimate", "wrench/estimate/untared",
+               "wrench/true"]
 
 
 def fly(executor, tmp, stop_after):
