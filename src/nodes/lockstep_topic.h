@@ -132,7 +132,7 @@ class LockstepPublisher {
     // The in-process subscribers just got it (their roscpp subscriptions are one intra-process
     // link); anyone beyond that gets it from roscpp. Skipped, roscpp's sequence still counts the
     // message (as roscpp does for a message nobody receives), so header.seq is the same either way.
-    if (sinks == 0 || pub_.getNumSubscribers() > 1u)
+    if (sinks == 0 || subscriberLinks() > 1u)
       pub_.publish(msg);
     else if (publication_)
       publication_->incrementSequence();
@@ -140,11 +140,16 @@ class LockstepPublisher {
   void publish(const boost::shared_ptr<M>& msg) const { publish(boost::shared_ptr<M const>(msg)); }
   void publish(const M& msg) const { publish(boost::make_shared<M const>(msg)); }
 
-  uint32_t getNumSubscribers() const { return pub_.getNumSubscribers(); }
+  uint32_t getNumSubscribers() const { return subscriberLinks(); }
   std::string getTopic() const { return pub_.getTopic(); }
   explicit operator bool() const { return static_cast<bool>(pub_); }
 
  private:
+  /// roscpp's count (every in-process subscription of the topic together is one link), from our
+  /// publication directly: ros::Publisher's looks the topic up by name each time.
+  uint32_t subscriberLinks() const {
+    return publication_ ? publication_->getNumSubscribers() : pub_.getNumSubscribers();
+  }
   static uint32_t serializedLength(const void* msg) {
     return ros::serialization::serializationLength(*static_cast<const M*>(msg));
   }
@@ -155,7 +160,7 @@ class LockstepPublisher {
 
   ros::Publisher pub_;
   std::shared_ptr<LockstepTopics::Channel> channel_;  // null: latched (roscpp only)
-  ros::PublicationPtr publication_;                   // roscpp's, for its header.seq count
+  ros::PublicationPtr publication_;  // roscpp's (pub_ keeps it alive): its links and header.seq count
 };
 
 /// roscpp's subscription plus the direct hand-over (see the file comment). Copies share one

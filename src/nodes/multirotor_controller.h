@@ -42,6 +42,7 @@
 #include <memory>
 #include <string>
 
+#include <aerial_phri/RotorSpeeds.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -54,10 +55,8 @@
 #include "aerial_phri/control/wrench_controller.h"
 #include "aerial_phri/interaction/haptic_renderer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
-#include "multirotor_controller_params.h"
-#include <aerial_phri/RotorSpeeds.h>
-
 #include "lockstep_topic.h"
+#include "multirotor_controller_params.h"
 
 namespace aerial_phri {
 

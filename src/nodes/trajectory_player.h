@@ -41,10 +41,9 @@
 
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-
-#include "aerial_phri/trajectory/trajectory_generator.h"
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
+#include "aerial_phri/trajectory/trajectory_generator.h"
 #include "lockstep_topic.h"
 
 namespace aerial_phri {

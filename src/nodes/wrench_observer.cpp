@@ -269,19 +269,18 @@ WrenchObserverNode::Resolve WrenchObserverNode::resolve(bool force) {
 }
 
 void WrenchObserverNode::answer(const ros::Time& t, const BodyWrench& w, const BodyWrench& untared) {
+  auto stamped = [&](const BodyWrench& x) {
+    geometry_msgs::WrenchStampedPtr m(new geometry_msgs::WrenchStamped);
+    m->header.stamp = t;
+    m->header.frame_id = frame_;
+    m->wrench = ros_conv::toWrenchMsg(x);
+    return m;
+  };
   // The untared one first: whoever reads it has it when the answer completes the barrier.
-  geometry_msgs::WrenchStampedPtr raw(new geometry_msgs::WrenchStamped);
-  raw->header.stamp = t;
-  raw->header.frame_id = frame_;
-  raw->wrench = ros_conv::toWrenchMsg(untared);
-  untared_pub_.publish(raw);
-  answered_untared_ = raw;
-  geometry_msgs::WrenchStampedPtr msg(new geometry_msgs::WrenchStamped);
-  msg->header.stamp = t;
-  msg->header.frame_id = frame_;
-  msg->wrench = ros_conv::toWrenchMsg(w);
-  estimate_pub_.publish(msg);
-  answered_ = msg;
+  answered_untared_ = stamped(untared);
+  untared_pub_.publish(answered_untared_);
+  answered_ = stamped(w);
+  estimate_pub_.publish(answered_);
   answered_stamp_ = t;
   have_answer_ = true;
 }
