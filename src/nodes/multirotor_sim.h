@@ -67,7 +67,7 @@ namespace aerial_phri {
 inline int64_t secondsToNs(double s) { return static_cast<int64_t>(std::llround(s * 1e9)); }
 
 /// Inline executor, all answers from this process: /clock every this many periods (multirotor_sim_messages.cpp).
-constexpr uint64_t kInlineClockEvery = 5;
+constexpr uint64_t kInlineClockEvery = 25;  // 20 Hz of sim time at 500 Hz control
 
 class MultirotorSim {
  public:

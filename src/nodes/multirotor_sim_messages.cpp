@@ -109,7 +109,9 @@ void MultirotorSim::publishState() {
   // The clock first, so a participant reading ros::Time::now() sees t_k with the state. Inline, the
   // participants of this process read the clock the loop sets (syncClock): while no answer came from
   // another process, the 6+ TCP subscribers every ROS process has on /clock (nodelet loaders,
-  // rosout, tools) get it at 100 Hz instead of waking up 500 times a second.
+  // rosout, tools) get it at 20 Hz of sim time instead of waking up 500 times a second of it (at
+  // 60-90x real time still over a thousand messages a wall second; each costs a TCP write and a
+  // wake-up of roscpp's poll thread: at 100 Hz they were a third of the period's wall time).
   clock_published_ = !inline_members_ || external_answers_ || periods_ % kInlineClockEvery == 0;
   if (clock_published_) clock_pub_.publish(clock_msg_);
   if (!tf_msg_->transforms.empty()) tf_pub_.publish(tf_msg_);
