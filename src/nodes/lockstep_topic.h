@@ -16,7 +16,9 @@
  * (rostopic, rviz, a Python recorder, a participant run as a node) or more than one in-process
  * link. A participant still receives everything other processes publish on the topic through its
  * roscpp subscription (a foreign publisher is seen and rejected exactly as before); roscpp's
- * copy of a message already handed over directly is recognised (the same pointer) and dropped.
+ * copy of a message already handed over directly is recognised (the same pointer) and dropped;
+ * a subscriber that converts (stamp-only, ShapeShifter) gets a second, converted copy from roscpp
+ * then, which the simulator and the recorder already ignore as a repeated stamp.
  *
  * The callbacks see the same message and the same publisher name (this process's node name, as
  * roscpp's intra-process path gives) in either mode, so a run is identical with or without the
