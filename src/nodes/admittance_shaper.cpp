@@ -76,9 +76,12 @@ AdmittanceShaper::AdmittanceShaper(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   reference_pub_ = LockstepPublisher<trajectory_msgs::MultiDOFJointTrajectory>(nh_, topics::kReference, 10);
-  nominal_sub_ = LockstepSubscriber::subscribe(nh_, topics::kReferenceNominal, 20, &AdmittanceShaper::onNominal, this, hints);
-  estimate_sub_ = LockstepSubscriber::subscribe(nh_, topics::kWrenchEstimate, 20, &AdmittanceShaper::onEstimate, this, hints);
-  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &AdmittanceShaper::onOdometry, this, hints);
+  nominal_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kReferenceNominal, 20, &AdmittanceShaper::onNominal, this, hints);
+  estimate_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kWrenchEstimate, 20, &AdmittanceShaper::onEstimate, this, hints);
+  odometry_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kOdometry, 10, &AdmittanceShaper::onOdometry, this, hints);
   if (wait_for_tare_)
     bias_sub_ = nh_.subscribe(topics::kWrenchBias, 2, &AdmittanceShaper::onBias, this, hints);
   compliant_srv_ = pnh.advertiseService("compliant", &AdmittanceShaper::onCompliant, this);

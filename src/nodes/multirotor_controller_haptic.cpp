@@ -63,10 +63,10 @@ void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {
   haptic_in_.name = topics::kHapticWrenchDesired;
   haptic_in_.lockstep = params_.haptic_lockstep;
   haptic_in_.timeout = params_.haptic_timeout;
-  haptic_sub_ = LockstepSubscriber::subscribe(nh_, topics::kHapticWrenchDesired, 10, &MultirotorController::onHapticWrench, this,
-                              ros::TransportHints().tcpNoDelay());
-  haptic_imu_sub_ = LockstepSubscriber::subscribe(nh_, topics::kImu, 10, &MultirotorController::onHapticImu, this,
-                                  ros::TransportHints().tcpNoDelay());
+  haptic_sub_ = LockstepSubscriber::subscribe(nh_, topics::kHapticWrenchDesired, 10, &MultirotorController::onHapticWrench,
+                                              this, ros::TransportHints().tcpNoDelay());
+  haptic_imu_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kImu, 10, &MultirotorController::onHapticImu, this, ros::TransportHints().tcpNoDelay());
 
   // Which components the hand will feel, latched (YAML: f_x: true, ...).
   haptic_mask_pub_ = nh_.advertise<std_msgs::String>(topics::kHapticRenderedMask, 1, true);

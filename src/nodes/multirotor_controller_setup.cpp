@@ -152,12 +152,14 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   if (params_.publish_attitude_thrust)
     attitude_pub_ = nh_.advertise<aerial_phri::AttitudeThrust>(topics::kAttitudeThrust, 10);
   status_pub_ = nh_.advertise<std_msgs::String>(topics::kControllerStatus, 1, true);
-  reference_sub_ = LockstepSubscriber::subscribe(nh_, topics::kReference, 10, &MultirotorController::onReference, this, hints);
+  reference_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kReference, 10, &MultirotorController::onReference, this, hints);
   if (params_.disturbance_feedback)
-    estimate_sub_ = LockstepSubscriber::subscribe(nh_, topics::kWrenchEstimate, 10, &MultirotorController::onEstimate,
-                                  this, hints);
+    estimate_sub_ = LockstepSubscriber::subscribe(
+        nh_, topics::kWrenchEstimate, 10, &MultirotorController::onEstimate, this, hints);
   imu_sub_ = LockstepSubscriber::subscribe(nh_, topics::kImu, 10, &MultirotorController::onImu, this, hints);
-  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &MultirotorController::onOdometry, this, hints);
+  odometry_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kOdometry, 10, &MultirotorController::onOdometry, this, hints);
   if (params_.haptic) setupHaptic(pnh);
   takeoff_srv_ = nh_.advertiseService(topics::kTakeoff, &MultirotorController::onTakeoff, this);
   land_srv_ = nh_.advertiseService(topics::kLand, &MultirotorController::onLand, this);

@@ -50,8 +50,8 @@ TrajectoryPlayer::TrajectoryPlayer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   takeoff_client_ = nh_.serviceClient<std_srvs::Trigger>(topics::kTakeoff);
   land_client_ = nh_.serviceClient<std_srvs::Trigger>(topics::kLand);
   // Not "tcpNoDelay" by accident: each lockstep period waits on this answer.
-  odometry_sub_ = LockstepSubscriber::subscribe(nh_, topics::kOdometry, 10, &TrajectoryPlayer::onOdometry, this,
-                                ros::TransportHints().tcpNoDelay());
+  odometry_sub_ = LockstepSubscriber::subscribe(
+      nh_, topics::kOdometry, 10, &TrajectoryPlayer::onOdometry, this, ros::TransportHints().tcpNoDelay());
   if (state_source_.empty())
     ROS_INFO("trajectory: `%s` is empty: odometry from any publisher is answered",
              pnh.resolveName("state_source").c_str());

@@ -112,8 +112,8 @@ VirtualEnvironmentServer::VirtualEnvironmentServer(ros::NodeHandle nh, ros::Node
   answered_.header.frame_id = world_frame_;
 
   wrench_pub_ = LockstepPublisher<geometry_msgs::WrenchStamped>(nh, topics::kHapticWrenchDesired, 10);
-  odometry_sub_ = LockstepSubscriber::subscribe(nh, topics::kOdometry, 10, &VirtualEnvironmentServer::onOdometry, this,
-                               ros::TransportHints().tcpNoDelay());
+  odometry_sub_ = LockstepSubscriber::subscribe(
+      nh, topics::kOdometry, 10, &VirtualEnvironmentServer::onOdometry, this, ros::TransportHints().tcpNoDelay());
   const VirtualEnvironmentParams& p = env_->params();
   ROS_INFO("virtual_environment: %zu wall(s), spring %s, viscous %.2f N s/m; handle point (%.3f, %.3f, "
            "%.3f) m body; publishing %s", p.walls.size(), p.spring_enabled ? "on" : "off", p.viscous_damping,

@@ -110,9 +110,12 @@ WrenchObserverNode::WrenchObserverNode(ros::NodeHandle nh, ros::NodeHandle pnh) 
   untared_pub_ = LockstepPublisher<geometry_msgs::WrenchStamped>(nh, topics::kWrenchEstimateUntared, 1000);
   bias_pub_ = nh.advertise<geometry_msgs::WrenchStamped>(topics::kWrenchBias, 1, true);
   // Deep queues: an observer that is not a declared participant must not drop states.
-  measured_sub_ = LockstepSubscriber::subscribe(nh, topics::kMotorMeasured, 100, &WrenchObserverNode::onMeasured, this, hints);
-  if (use_imu_) imu_sub_ = LockstepSubscriber::subscribe(nh, topics::kImu, 100, &WrenchObserverNode::onImu, this, hints);
-  odometry_sub_ = LockstepSubscriber::subscribe(nh, topics::kOdometry, 100, &WrenchObserverNode::onOdometry, this, hints);
+  measured_sub_ = LockstepSubscriber::subscribe(
+      nh, topics::kMotorMeasured, 100, &WrenchObserverNode::onMeasured, this, hints);
+  if (use_imu_) imu_sub_ = LockstepSubscriber::subscribe(
+      nh, topics::kImu, 100, &WrenchObserverNode::onImu, this, hints);
+  odometry_sub_ = LockstepSubscriber::subscribe(
+      nh, topics::kOdometry, 100, &WrenchObserverNode::onOdometry, this, hints);
   tare_srv_ = nh.advertiseService(topics::kTare, &WrenchObserverNode::onTare, this);
   ROS_INFO("wrench_observer: %s mode, model mass %.4f kg (x%.2f), inertia x%.2f, %s; tare %s after "
            "%.2f s steady hover over %.2f s, force bias held in %s",
