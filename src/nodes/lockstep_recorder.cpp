@@ -10,34 +10,8 @@
 #include "log_throttle.h"
 
 namespace aerial_phri {
-namespace {
 
-// True if the message definition starts with a std_msgs/Header (its first field).
-bool startsWithHeader(const std::string& definition) {
-  std::istringstream lines(definition);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const size_t b = line.find_first_not_of(" \t");
-    if (b == std::string::npos || line[b] == '#') continue;
-    return line.compare(b, 14, "Header header") == 0 || line.compare(b, 24, "std_msgs/Header header") == 0;
-  }
-  return false;
-}
-
-// The header stamp of a serialised message that starts with a std_msgs/Header (seq, stamp, ...).
-ros::Time headerStamp(const topic_tools::ShapeShifter& m) {
-  std::vector<uint8_t> buffer(m.size());
-  ros::serialization::OStream out(buffer.data(), static_cast<uint32_t>(buffer.size()));
-  m.write(out);
-  ros::serialization::IStream in(buffer.data(), static_cast<uint32_t>(buffer.size()));
-  uint32_t seq = 0;
-  ros::Time stamp;
-  in.next(seq);
-  in.next(stamp);
-  return stamp;
-}
-
-}  // namespace
+// startsWithHeader, headerStamp: lockstep_topic_shape_shifter.h.
 
 LockstepRecorder::LockstepRecorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   if (!pnh.getParam("bag", bag_path_) || bag_path_.empty())

@@ -20,7 +20,11 @@ class LockstepTopics::Channel {
   std::mutex mutex;
   std::vector<LockstepSink*> sinks;  // guarded by mutex
   std::array<boost::shared_ptr<void const>, kRecent> recent;  // guarded by mutex; kept alive so no address is reused
+  std::array<ros::Time, kRecent> recent_stamps;                // guarded by mutex: their header stamps
   size_t next = 0;
+  // Set once anything was handed over: until then (threads executor, no inline simulator in this
+  // process) roscpp's messages pass without a look at the ring.
+  std::atomic<bool> used{false};
 };
 
 std::shared_ptr<LockstepTopics::Channel> LockstepTopics::channel(const std::string& resolved_topic) {
@@ -51,15 +55,20 @@ size_t LockstepTopics::deliver(Channel& c, const LockstepMessage& m) {
   std::lock_guard<std::mutex> l(c.mutex);
   if (c.sinks.empty()) return 0;
   c.recent[c.next] = m.msg;
+  c.recent_stamps[c.next] = m.stamp;
   c.next = (c.next + 1) % kRecent;
+  c.used.store(true, std::memory_order_release);
   for (LockstepSink* s : c.sinks) s->deliver(m);
   return c.sinks.size();
 }
 
-bool LockstepTopics::handedOver(Channel& c, const void* msg) {
+bool LockstepTopics::handedOver(Channel& c, const void* msg, const ros::Time* stamp) {
+  if (!c.used.load(std::memory_order_acquire)) return false;
   std::lock_guard<std::mutex> l(c.mutex);
-  for (const auto& r : c.recent)
-    if (r.get() == msg) return true;
+  for (size_t i = 0; i < kRecent; ++i) {
+    if (!c.recent[i]) continue;
+    if (c.recent[i].get() == msg || (stamp && c.recent_stamps[i] == *stamp)) return true;
+  }
   return false;
 }
 

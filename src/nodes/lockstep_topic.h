@@ -16,9 +16,9 @@
  * (rostopic, rviz, a Python recorder, a participant run as a node) or more than one in-process
  * link. A participant still receives everything other processes publish on the topic through its
  * roscpp subscription (a foreign publisher is seen and rejected exactly as before); roscpp's
- * copy of a message already handed over directly is recognised (the same pointer) and dropped;
- * a subscriber that converts (stamp-only, ShapeShifter) gets a second, converted copy from roscpp
- * then, which the simulator and the recorder already ignore as a repeated stamp.
+ * copy of a message already handed over directly is recognised and dropped: by its address, or,
+ * for a subscriber that converts (stamp-only, ShapeShifter: roscpp serializes for it and delivers
+ * from its poll thread, possibly a period late), as this process's message with that stamp.
  *
  * The callbacks see the same message and the same publisher name (this process's node name, as
  * roscpp's intra-process path gives) in either mode, so a run is identical with or without the
@@ -75,6 +75,9 @@ struct LockstepConvert {
     if (!m.type || *m.type != typeid(M)) return {};
     return boost::static_pointer_cast<M const>(m.msg);
   }
+  /// The header stamp of a message roscpp delivered, if this type is a converted one (roscpp's copy
+  /// is then a new object, not recognisable by its address). The same type: false.
+  static bool convertedStamp(const M&, ros::Time*) { return false; }
 };
 
 /// One in-process subscriber of a topic, as the topic's publishers see it.
@@ -101,8 +104,9 @@ class LockstepTopics {
   static void removeSink(Channel& c, LockstepSink* s);
   /// Hands m to every sink; returns how many there were (0: nobody in this process listens).
   static size_t deliver(Channel& c, const LockstepMessage& m);
-  /// Whether msg was handed over directly lately (roscpp's copy of it is then dropped).
-  static bool handedOver(Channel& c, const void* msg);
+  /// Whether msg was handed over directly lately (roscpp's copy of it is then dropped): the same
+  /// object, or, for a converted copy (stamp given), a message of this process with that stamp.
+  static bool handedOver(Channel& c, const void* msg, const ros::Time* stamp);
 };
 
 /// roscpp's publisher plus the direct hand-over (see the file comment).
@@ -181,7 +185,11 @@ class LockstepSubscriber {
     // roscpp's copy of a message handed over directly: already delivered.
     boost::function<void(const ros::MessageEvent<M const>&)> from_ros =
         [channel, callback](const ros::MessageEvent<M const>& e) {
-          if (LockstepTopics::handedOver(*channel, e.getConstMessage().get())) return;
+          // A converted copy comes from roscpp's poll thread, possibly a period late.
+          ros::Time stamp;
+          const bool converted = e.getPublisherName() == ros::this_node::getName() &&
+                                 LockstepConvert<M>::convertedStamp(*e.getConstMessage(), &stamp);
+          if (LockstepTopics::handedOver(*channel, e.getConstMessage().get(), converted ? &stamp : nullptr)) return;
           callback(e);
         };
     s.sub_ = std::make_shared<ros::Subscriber>(nh.subscribe<M>(topic, queue_size, from_ros, ros::VoidConstPtr(), hints));

@@ -6,6 +6,8 @@
  *        exactly what roscpp's intra-process path would give it.
  */
 #include <cstring>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <topic_tools/shape_shifter.h>
@@ -13,6 +15,31 @@
 #include "lockstep_topic.h"
 
 namespace aerial_phri {
+
+/// Whether a message definition starts with a std_msgs/Header (its first field).
+inline bool startsWithHeader(const std::string& definition) {
+  std::istringstream lines(definition);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    return line.compare(b, 14, "Header header") == 0 || line.compare(b, 24, "std_msgs/Header header") == 0;
+  }
+  return false;
+}
+
+/// The header stamp of a serialised message that starts with a std_msgs/Header (seq, stamp, ...).
+inline ros::Time headerStamp(const topic_tools::ShapeShifter& m) {
+  std::vector<uint8_t> buffer(m.size());
+  ros::serialization::OStream out(buffer.data(), static_cast<uint32_t>(buffer.size()));
+  m.write(out);
+  ros::serialization::IStream in(buffer.data(), static_cast<uint32_t>(buffer.size()));
+  uint32_t seq = 0;
+  ros::Time stamp;
+  in.next(seq);
+  in.next(stamp);
+  return stamp;
+}
 
 template <>
 struct LockstepConvert<topic_tools::ShapeShifter> {
@@ -29,6 +56,11 @@ struct LockstepConvert<topic_tools::ShapeShifter> {
     ros::serialization::IStream in(buffer.data(), n);
     s->read(in);
     return s;
+  }
+  static bool convertedStamp(const topic_tools::ShapeShifter& m, ros::Time* stamp) {
+    if (m.size() < 12 || !startsWithHeader(m.getMessageDefinition())) return false;
+    *stamp = headerStamp(m);
+    return true;
   }
 };
 

@@ -26,6 +26,10 @@ struct LockstepConvert<AnyStamped> {
     a->stamp = m.stamp;
     return a;
   }
+  static bool convertedStamp(const AnyStamped& m, ros::Time* stamp) {
+    *stamp = m.stamp;
+    return true;
+  }
 };
 
 }  // namespace aerial_phri
