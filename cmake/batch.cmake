@@ -42,3 +42,11 @@ if(CATKIN_ENABLE_TESTING)
                 aerial_phri_interaction_nodelets)
   endforeach()
 endif()
+
+# The CLI's refusals (counts and seeds out of range, named with the valid range).
+if(CATKIN_ENABLE_TESTING)
+  add_test(NAME batch_cli_refuses
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/batch/batch_cli_test.py
+            $<TARGET_FILE:aerial_phri_batch>)
+  set_tests_properties(batch_cli_refuses PROPERTIES TIMEOUT 300)
+endif()

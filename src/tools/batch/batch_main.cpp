@@ -3,6 +3,7 @@
 // sampled pushes over all cores (`sweep`, one CSV row per run). docs/batch.md has the commands.
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +52,13 @@ const char* kUsage =
     "  --push-start MIN:MAX (3.5:4 s)  --push-duration MIN:MAX (2.5:2.5 s)  --model-scale MIN:MAX (0.97:1.03)\n"
     "  --sweep-seed N (1): run i uses push seed N + i and noise seed N + i\n";
 
+// Bounds of the whole-number options: a sweep holds every result in memory (about 100 bytes a run),
+// so 10^7 runs is 1 GB; threads beyond 1024 only add contention; seeds stay below 2^53 so a seed
+// printed in a CSV as a double reads back exactly.
+constexpr uint64_t kMaxRuns = 10000000;
+constexpr uint64_t kMaxThreads = 1024;
+constexpr uint64_t kMaxSeed = (uint64_t{1} << 53);
+
 bool parseBool(const std::string& v, const std::string& key) {
   if (v == "true" || v == "1") return true;
   if (v == "false" || v == "0") return false;
@@ -62,6 +70,19 @@ double parseDouble(const std::string& v, const std::string& key) {
   const double d = std::strtod(v.c_str(), &end);
   if (v.empty() || *end || !std::isfinite(d)) throw std::runtime_error(key + " must be a number, got `" + v + "`");
   return d;
+}
+
+// A count or a seed: a whole number in [min, max], named with the valid range when refused (a
+// `--runs -5` read as a double and cast to size_t would be 2^64 - 5 runs).
+uint64_t parseCount(const std::string& v, const std::string& key, uint64_t min, uint64_t max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  const bool whole = !v.empty() && !*end && errno == 0;
+  if (!whole || n < 0 || static_cast<uint64_t>(n) < min || static_cast<uint64_t>(n) > max)
+    throw std::runtime_error(key + " must be a whole number in [" + std::to_string(min) + ", " +
+                             std::to_string(max) + "], got `" + v + "`");
+  return static_cast<uint64_t>(n);
 }
 
 Range parseRange(const std::string& v, const std::string& key) {
@@ -210,7 +231,7 @@ int main(int argc, char** argv) {
       else if (key == "--compliant") so.compliant = parseBool(v, key);
       else if (key == "--disturbance-feedback") so.disturbance_feedback = parseBool(v, key);
       else if (key == "--noise") so.noise = parseBool(v, key);
-      else if (key == "--seed") so.noise_seed = static_cast<uint64_t>(parseDouble(v, key));
+      else if (key == "--seed") so.noise_seed = parseCount(v, key, 0, kMaxSeed);
       else if (key == "--duration") so.duration = parseDouble(v, key);
       else if (key == "--hover") so.start_hovering = parseBool(v, key);
       else if (key == "--tare-at") so.tare_at = parseDouble(v, key);
@@ -220,15 +241,15 @@ int main(int argc, char** argv) {
       else if (key == "--model-scale") {
         ranges.model_scale = parseRange(v, key);
         so.model_scale = ranges.model_scale.min;
-      } else if (is_sweep && key == "--runs") runs = static_cast<size_t>(parseDouble(v, key));
-      else if (is_sweep && key == "--threads") threads = std::max(1, static_cast<int>(parseDouble(v, key)));
+      } else if (is_sweep && key == "--runs") runs = parseCount(v, key, 1, kMaxRuns);
+      else if (is_sweep && key == "--threads") threads = static_cast<unsigned>(parseCount(v, key, 1, kMaxThreads));
       else if (is_sweep && key == "--out") out_path = v;
       else if (is_sweep && key == "--force") ranges.force = parseRange(v, key);
       else if (is_sweep && key == "--direction") ranges.direction = v;
       else if (is_sweep && key == "--point-radius") ranges.point_radius = parseDouble(v, key);
       else if (is_sweep && key == "--push-start") ranges.push_start = parseRange(v, key);
       else if (is_sweep && key == "--push-duration") ranges.push_duration = parseRange(v, key);
-      else if (is_sweep && key == "--sweep-seed") ranges.seed = static_cast<uint64_t>(parseDouble(v, key));
+      else if (is_sweep && key == "--sweep-seed") ranges.seed = parseCount(v, key, 0, kMaxSeed);
       else throw std::runtime_error("unknown option " + key + " (--help)");
     }
     if (ranges.direction != "sphere" && ranges.direction != "horizontal")
