@@ -181,6 +181,8 @@ void MultirotorController::resetAfterTimeJump(const ros::Time& from, const ros::
   have_answer_ = have_step_ = pending_ = false;
   have_state_ = have_odometry_ = have_imu_ = false;
   references_.clear();
+  nominals_.clear();
+  flying_nominal_ = false;
   estimates_.clear();
   haptic_wrenches_.clear();
   for (Input* in : {&reference_in_, &estimate_in_, &haptic_in_}) {
@@ -280,6 +282,27 @@ void MultirotorController::onReference(const trajectory_msgs::MultiDOFJointTraje
   reference_in_.newest = r.stamp;
   if (reference_in_.late && (!have_answer_ || r.stamp >= answered_stamp_)) reference_in_.late = false;
   tryPending();  // a state may be waiting for exactly this answer
+}
+
+void MultirotorController::onNominal(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg) {
+  Reference n;
+  std::string error;
+  if (!fromReferenceMsg(*msg, &n.point, &error) || !limits_->accept(n.point)) {
+    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
+                              "multirotor_controller: reference/nominal rejected: %s; not a "
+                              "fallback", error.empty() ? limits_->rejectReason().c_str() : error.c_str());
+    return;
+  }
+  n.stamp = msg->header.stamp;
+  if (!clockReached(n.stamp)) return;  // ahead of the clock: never flown (as for reference)
+  if (!nominals_.empty() && n.stamp <= nominals_.back().stamp) {
+    if (n.stamp == nominals_.back().stamp) nominals_.pop_back();
+    else if ((nominals_.back().stamp - n.stamp).toSec() > params_.time_jump_tolerance &&
+             clockWentBackFrom(nominals_.back().stamp)) nominals_.clear();  // a restarted source
+    else return;  // out of order
+  }
+  nominals_.push_back(n);
+  while (nominals_.size() > kReferenceDepth) nominals_.pop_front();
 }
 
 void MultirotorController::onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg) {
@@ -560,14 +583,15 @@ void MultirotorController::onImu(const ros::MessageEvent<sensor_msgs::Imu const>
   }
 }
 
+const MultirotorController::Reference* MultirotorController::newestBefore(const std::deque<Reference>& buffer,
+                                                                       const ros::Time& stamp) {
+  for (auto it = buffer.rbegin(); it != buffer.rend(); ++it)
+    if (it->stamp < stamp) return &*it;
+  return nullptr;
+}
+
 TrajectoryPoint MultirotorController::referenceFor(const ros::Time& stamp, const ControlState& x) {
-  const Reference* r = nullptr;
-  for (auto it = references_.rbegin(); it != references_.rend(); ++it) {
-    if (it->stamp < stamp) {
-      r = &*it;
-      break;
-    }
-  }
+  const Reference* r = newestBefore(references_, stamp);
   TrajectoryPoint point;
   if (!r) {
     point.p_W = x.p_W;  // armed without any reference yet: hold where it is, level
@@ -577,15 +601,33 @@ TrajectoryPoint MultirotorController::referenceFor(const ros::Time& stamp, const
   const double age = (stamp - r->stamp).toSec();
   if (age <= params_.reference_timeout) {
     if (reference_stale_) {
-      reference_stale_ = false;
+      reference_stale_ = flying_nominal_ = false;
       ROS_INFO("multirotor_controller: reference fresh again at t = %.3f s: flying it", stamp.toSec());
     }
     return r->point;
   }
-  // Stale: hold the last reference's position, level, its yaw, at rest.
+  // Stale, but the admittance's input is fresh: fly that (a killed admittance leaves the vehicle
+  // on its trajectory, as without the admittance).
+  const Reference* n = newestBefore(nominals_, stamp);
+  if (n && (stamp - n->stamp).toSec() <= params_.reference_timeout) {
+    if (!flying_nominal_) {
+      ROS_WARN("multirotor_controller: reference stale: the newest is %.3f s old at t = %.3f s (> "
+               "~reference_timeout %.3f s): flying reference/nominal (%.3f s old) instead, as "
+               "without the admittance (~nominal_fallback)",
+               age, stamp.toSec(), params_.reference_timeout, (stamp - n->stamp).toSec());
+      reference_stale_ = flying_nominal_ = true;
+    }
+    return n->point;
+  }
+  // Both stale: hold the last one flown, at its position, level, its yaw, at rest. The nominal was
+  // flown last iff it outlived the reference by more than the timeout (it was fresh when the
+  // reference went stale); kept stateless so every period picks the same point.
+  if (n && (n->stamp - r->stamp).toSec() > params_.reference_timeout) r = n;
+  const bool was_flying_nominal = flying_nominal_;
+  flying_nominal_ = false;
   point.p_W = r->point.p_W;
   point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(r->point.R_W_B)(2));
-  if (!reference_stale_) {
+  if (!reference_stale_ || was_flying_nominal) {
     reference_stale_ = true;
     ROS_WARN("multirotor_controller: reference stale: the newest is %.3f s old at t = %.3f s (> "
              "~reference_timeout %.3f s): holding (%.3f, %.3f, %.3f) m, level, yaw %.3f rad",

@@ -114,6 +114,10 @@ class MultirotorController {
   void onOdometry(const ros::MessageEvent<nav_msgs::Odometry const>& event);
   void onImu(const ros::MessageEvent<sensor_msgs::Imu const>& event);
   void onReference(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg);
+  /// reference/nominal, kept only for ~nominal_fallback (validated as the reference is).
+  void onNominal(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg);
+  /// The newest entry of `buffer` stamped before `stamp`, or null.
+  static const Reference* newestBefore(const std::deque<Reference>& buffer, const ros::Time& stamp);
   void onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg);
   // Haptic mode (multirotor_controller_haptic.cpp).
   void setupHaptic(ros::NodeHandle& pnh);
@@ -228,6 +232,9 @@ class MultirotorController {
 
   Mode mode_ = Mode::kDisarmed;
   std::deque<Reference> references_;  // accepted, newest last, a few periods deep
+  std::deque<Reference> nominals_;    // reference/nominal for ~nominal_fallback, newest last
+  LockstepSubscriber nominal_sub_;    // not awaited (see ~nominal_fallback)
+  bool flying_nominal_ = false;       // reference stale, reference/nominal fresh: flying it
   std::deque<Estimate> estimates_;    // newest last
   Input reference_in_, estimate_in_;
   bool reference_stale_ = false;  // holding because the reference is stale

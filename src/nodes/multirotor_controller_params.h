@@ -42,6 +42,12 @@ struct MultirotorControllerParams {
   /// ~reference_lockstep: the reference source is a lockstep participant; for state t_k wait for
   /// its answer to t_{k-1} (never use a newer one), so a run does not depend on message timing.
   bool reference_lockstep = true;
+  /// ~nominal_fallback: when `reference` (the admittance's output) goes stale while
+  /// `reference/nominal` (its input, the trajectory's) is fresh, fly the nominal: a killed or
+  /// stalled admittance leaves the vehicle on its trajectory, stiff, as without the admittance. Not
+  /// a lockstep input (never awaited); without the admittance both names are one topic and this
+  /// does nothing.
+  bool nominal_fallback = true;
   /// ~state_source: the node expected to publish odometry and imu (as MessageEvent::
   /// getPublisherName() reports it, e.g. /sim, or /flight_manager for nodelets in one manager).
   /// States from anyone else are ignored and counted. Empty: accept any publisher.

@@ -56,6 +56,7 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   pnh.param("touchdown_lag", params_.touchdown_lag, params_.touchdown_lag);
   pnh.param("warn_throttle_period", params_.warn_throttle_period, params_.warn_throttle_period);
   pnh.param("reference_lockstep", params_.reference_lockstep, params_.reference_lockstep);
+  pnh.param("nominal_fallback", params_.nominal_fallback, params_.nominal_fallback);
   pnh.param("state_source", params_.state_source, params_.state_source);
   pnh.param("future_stamp_tolerance", params_.future_stamp_tolerance,
             params_.future_stamp_tolerance);
@@ -217,6 +218,12 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   if (params_.lock_memory) applyMemoryLock();
   reference_sub_ = LockstepSubscriber::subscribe(
       nh_, topics::kReference, 10, &MultirotorController::onReference, this, hints);
+  // The fallback listens to reference/nominal only where it is another topic than reference (with
+  // the admittance in the loop; without it, flight.launch remaps one onto the other).
+  if (params_.nominal_fallback &&
+      nh_.resolveName(topics::kReference) != nh_.resolveName(topics::kReferenceNominal))
+    nominal_sub_ = LockstepSubscriber::subscribe(
+        nh_, topics::kReferenceNominal, 10, &MultirotorController::onNominal, this, hints);
   if (params_.disturbance_feedback)
     estimate_sub_ = LockstepSubscriber::subscribe(
         nh_, topics::kWrenchEstimate, 10, &MultirotorController::onEstimate, this, hints);

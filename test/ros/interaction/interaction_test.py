@@ -18,7 +18,10 @@ quadrotor (admittance_quadrotor.test, crazyflie_x): a 0.03 N world-x push from 1
 faults (admittance_faults.test, hexarotor): a push from 12 s (compliance seen); the observer
   nodelet is killed (rosnode kill: its loader unloads it) at 18 s; pushes from 20 s (observer gone) and from 26 s with NaN injected
   on wrench/estimate and reference/nominal: the flown reference stays the nominal one (< 1 mm) and the vehicle within
-  2 cm of it.
+  2 cm of it. Then the admittance is killed at 32 s and the nominal reference moves 0.3 m along x
+  from 36 s (timeline_faults.yaml): the controller flies reference/nominal (~nominal_fallback), so
+  the vehicle follows it (within 2 cm from 39 s to 42 s; holding the last shaped reference it
+  would stay 0.3 m off), with no failsafe.
 land_push (admittance_land_push.test, hexarotor, issue 16 item 4): a 1.5 N world-x push held
   from 12 s to 26 s, `land` at 16 s during it (timeline_land_push.yaml), `takeoff` at 28 s with
   the nominal reference at 1 m. While landing and on the ground (the observer reads the ground
@@ -281,8 +284,15 @@ class InteractionTest(unittest.TestCase):
         rec.push(12.0, 5.0, force=(F, 0, 0))
         rec.push(22.0, 3.0, torque=(TAU, 0, 0), frame="base_link")
         wait_sim(32.0)
+        adm_killed, adm_failed = rosnode.kill_nodes([self.ns + "/admittance"])
+        adm_killed_at = rospy.Time.now().to_sec()
+        wait_sim(42.0)
         time.sleep(1.0)
         rows = rec.rows()
+        after = [(t, p, rec.nom[k][0]) for k, (t, p, q) in sorted(rec.odom.items()) if k in rec.nom and 39.0 <= t <= 42.0]
+        follow = max(math.dist(p, pn) for t, p, pn in after) if after else float("nan")
+        nominal_end = after[-1][2] if after else None
+        failsafes = [m for m in rec.modes if m[0] >= adm_killed_at and m[1] != "armed"]
         steady = [disp(r, 0) for r in window(rows, 16.0, 17.0)]
         mean_x = sum(steady) / len(steady)
         ref_tilt = max(quat_angle(r[6], r[4]) for r in window(rows, 22.0, 32.0))
@@ -323,8 +333,15 @@ class InteractionTest(unittest.TestCase):
         unloaded_ok = bool(killed) and not failed
         killed_at = rospy.Time.now().to_sec()
         wait_sim(32.0)
+        adm_killed, adm_failed = rosnode.kill_nodes([self.ns + "/admittance"])
+        adm_killed_at = rospy.Time.now().to_sec()
+        wait_sim(42.0)
         time.sleep(1.0)
         rows = rec.rows()
+        after = [(t, p, rec.nom[k][0]) for k, (t, p, q) in sorted(rec.odom.items()) if k in rec.nom and 39.0 <= t <= 42.0]
+        follow = max(math.dist(p, pn) for t, p, pn in after) if after else float("nan")
+        nominal_end = after[-1][2] if after else None
+        failsafes = [m for m in rec.modes if m[0] >= adm_killed_at and m[1] != "armed"]
         comply = sum(disp(r, 0) for r in window(rows, 15.0, 16.0)) / max(1, len(window(rows, 15.0, 16.0)))
         ref_gone = max(ref_dev(r) for r in window(rows, 21.0, 24.0))
         veh_gone = max(pos_dev(r) for r in window(rows, 21.0, 24.0))
@@ -336,7 +353,17 @@ class InteractionTest(unittest.TestCase):
               "nominal, < 1 mm), vehicle within %.2f mm (requirement 20 mm)" % (1000 * ref_gone, 1000 * veh_gone))
         print("  NaN on wrench/estimate and reference/nominal, push 1.5 N x: reference off the nominal by %.3f mm (requirement < 1 mm), "
               "vehicle within %.2f mm (requirement 20 mm)" % (1000 * ref_nan, 1000 * veh_nan))
+        print("  admittance killed at t = %.2f s (%s); nominal reference at 42 s %s: the vehicle follows it within "
+              "%.2f mm from 39 s to 42 s (requirement 20 mm; holding it would be 300 mm off); modes after "
+              "the kill other than armed: %s" % (adm_killed_at, "killed" if adm_killed and not adm_failed else
+              "kill failed", nominal_end, 1000 * follow, failsafes))
         sys.stdout.flush()
+        self.assertTrue(adm_killed and not adm_failed)
+        self.assertLess(adm_killed_at, 34.0)
+        self.assertGreater(len(after), 0.9 * 3 * 500)
+        self.assertAlmostEqual(nominal_end[0], 0.3, delta=1e-6)
+        self.assertLess(follow, 0.010)  # measured 4.7 mm; the issue-level bound is 20 mm
+        self.assertEqual(failsafes, [])
         self.assertTrue(unloaded_ok)
         self.assertGreater(comply, 0.03)
         self.assertLess(killed_at, 20.0)
