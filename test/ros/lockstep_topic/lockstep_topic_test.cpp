@@ -124,13 +124,15 @@ TEST_F(LockstepTopicTest, OutsideSubscriberGetsEveryMessageOnce) {
   outside = Received();
   LockstepTopics::setActive(true);
   std::vector<boost::shared_ptr<Msg const>> sent;
+  // One message in flight at a time: the relay (topic_tools, queues of 10) drops what it cannot
+  // keep up with, and under load a fixed pause was not enough (15 of 50 lost once). What is tested
+  // is that the hand-over still serves the outside subscriber, not the relay's throughput.
   for (int k = 0; k < 50; ++k) {
     sent.push_back(makeMsg(k));
     pub.publish(sent.back());
-    q_.callAvailable();
-    ros::WallDuration(0.002).sleep();  // the relay's queues hold 10: let it keep up
+    ASSERT_TRUE(spinUntil(q_, [&] { return outside.msgs.size() >= static_cast<size_t>(k + 1); }))
+        << "message " << k << " did not come back through the relay (outside got " << outside.msgs.size() << ")";
   }
-  ASSERT_TRUE(spinUntil(q_, [&] { return outside.msgs.size() >= 50; })) << "outside got " << outside.msgs.size();
   settle(q_);
   // In this process: once each (roscpp's copy of a handed-over message is dropped).
   ASSERT_EQ(got.msgs.size(), 50u);
