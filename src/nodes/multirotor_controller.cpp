@@ -33,7 +33,6 @@ namespace aerial_phri {
 
 namespace {
 
-constexpr size_t kReferenceDepth = 8;  // periods of reference kept to pick "stamped before t_k"
 constexpr size_t kEstimateDepth = 8;   // same for wrench/estimate
 
 // Odometry (pose in world, twist in body: docs/conventions.md) -> ControlState; false names the field.
@@ -180,8 +179,8 @@ void MultirotorController::resetAfterTimeJump(const ros::Time& from, const ros::
   law_->reset();
   have_answer_ = have_step_ = pending_ = false;
   have_state_ = have_odometry_ = have_imu_ = false;
-  references_.clear();
-  nominals_.clear();
+  references_.reset();
+  nominals_.reset();
   flying_nominal_ = false;
   estimates_.clear();
   haptic_wrenches_.clear();
@@ -266,18 +265,7 @@ void MultirotorController::onReference(const trajectory_msgs::MultiDOFJointTraje
                               "clock (%.6f s): ignored", r.stamp.toSec(), ros::Time::now().toSec());
     return;
   }
-  if (!references_.empty() && r.stamp < references_.back().stamp) {
-    // A restarted source (time went back with the clock) starts a new buffer; else out of order.
-    if ((references_.back().stamp - r.stamp).toSec() > params_.time_jump_tolerance &&
-        clockWentBackFrom(references_.back().stamp)) {
-      references_.clear();
-    } else {
-      return;
-    }
-  }
-  if (!references_.empty() && r.stamp == references_.back().stamp) references_.pop_back();
-  references_.push_back(r);
-  while (references_.size() > kReferenceDepth) references_.pop_front();
+  if (!insertReference(&references_, r.stamp, r.point)) return;
   reference_in_.have = true;
   reference_in_.newest = r.stamp;
   if (reference_in_.late && (!have_answer_ || r.stamp >= answered_stamp_)) reference_in_.late = false;
@@ -295,14 +283,19 @@ void MultirotorController::onNominal(const trajectory_msgs::MultiDOFJointTraject
   }
   n.stamp = msg->header.stamp;
   if (!clockReached(n.stamp)) return;  // ahead of the clock: never flown (as for reference)
-  if (!nominals_.empty() && n.stamp <= nominals_.back().stamp) {
-    if (n.stamp == nominals_.back().stamp) nominals_.pop_back();
-    else if ((nominals_.back().stamp - n.stamp).toSec() > params_.time_jump_tolerance &&
-             clockWentBackFrom(nominals_.back().stamp)) nominals_.clear();  // a restarted source
-    else return;  // out of order
-  }
-  nominals_.push_back(n);
-  while (nominals_.size() > kReferenceDepth) nominals_.pop_front();
+  insertReference(&nominals_, n.stamp, n.point);
+}
+
+bool MultirotorController::insertReference(lockstep::StampedBuffer<TrajectoryPoint>* buffer,
+                                           const ros::Time& stamp, const TrajectoryPoint& point) {
+  // A restarted source (time went back with the clock) starts a new buffer; else out of order.
+  const auto went_back = [this](int64_t newest_ns) {
+    ros::Time newest;
+    newest.fromNSec(static_cast<uint64_t>(newest_ns));
+    return clockWentBackFrom(newest);
+  };
+  return buffer->insert(static_cast<int64_t>(stamp.toNSec()), point, went_back) !=
+         lockstep::StampedBuffer<TrajectoryPoint>::Insertion::kDroppedOutOfOrder;
 }
 
 void MultirotorController::onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg) {
@@ -583,50 +576,44 @@ void MultirotorController::onImu(const ros::MessageEvent<sensor_msgs::Imu const>
   }
 }
 
-const MultirotorController::Reference* MultirotorController::newestBefore(const std::deque<Reference>& buffer,
-                                                                       const ros::Time& stamp) {
-  for (auto it = buffer.rbegin(); it != buffer.rend(); ++it)
-    if (it->stamp < stamp) return &*it;
-  return nullptr;
-}
-
 TrajectoryPoint MultirotorController::referenceFor(const ros::Time& stamp, const ControlState& x) {
-  const Reference* r = newestBefore(references_, stamp);
+  const int64_t t_ns = static_cast<int64_t>(stamp.toNSec());
+  const auto* r = references_.newestBefore(t_ns);
   TrajectoryPoint point;
   if (!r) {
     point.p_W = x.p_W;  // armed without any reference yet: hold where it is, level
     point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(x.R_W_B)(2));
     return point;
   }
-  const double age = (stamp - r->stamp).toSec();
+  const double age = 1e-9 * static_cast<double>(t_ns - r->stamp_ns);
   if (age <= params_.reference_timeout) {
     if (reference_stale_) {
       reference_stale_ = flying_nominal_ = false;
       ROS_INFO("multirotor_controller: reference fresh again at t = %.3f s: flying it", stamp.toSec());
     }
-    return r->point;
+    return r->value;
   }
   // Stale, but the admittance's input is fresh: fly that (a killed admittance leaves the vehicle
   // on its trajectory, as without the admittance).
-  const Reference* n = newestBefore(nominals_, stamp);
-  if (n && (stamp - n->stamp).toSec() <= params_.reference_timeout) {
+  const auto* n = nominals_.newestBefore(t_ns);
+  if (n && 1e-9 * static_cast<double>(t_ns - n->stamp_ns) <= params_.reference_timeout) {
     if (!flying_nominal_) {
       ROS_WARN("multirotor_controller: reference stale: the newest is %.3f s old at t = %.3f s (> "
                "~reference_timeout %.3f s): flying reference/nominal (%.3f s old) instead, as "
                "without the admittance (~nominal_fallback)",
-               age, stamp.toSec(), params_.reference_timeout, (stamp - n->stamp).toSec());
+               age, stamp.toSec(), params_.reference_timeout, 1e-9 * static_cast<double>(t_ns - n->stamp_ns));
       reference_stale_ = flying_nominal_ = true;
     }
-    return n->point;
+    return n->value;
   }
   // Both stale: hold the last one flown, at its position, level, its yaw, at rest. The nominal was
   // flown last iff it outlived the reference by more than the timeout (it was fresh when the
   // reference went stale); kept stateless so every period picks the same point.
-  if (n && (n->stamp - r->stamp).toSec() > params_.reference_timeout) r = n;
+  if (n && 1e-9 * static_cast<double>(n->stamp_ns - r->stamp_ns) > params_.reference_timeout) r = n;
   const bool was_flying_nominal = flying_nominal_;
   flying_nominal_ = false;
-  point.p_W = r->point.p_W;
-  point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(r->point.R_W_B)(2));
+  point.p_W = r->value.p_W;
+  point.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, rollPitchYaw(r->value.R_W_B)(2));
   if (!reference_stale_ || was_flying_nominal) {
     reference_stale_ = true;
     ROS_WARN("multirotor_controller: reference stale: the newest is %.3f s old at t = %.3f s (> "

@@ -74,6 +74,7 @@
 #include "aerial_phri/control/wrench_controller.h"
 #include "aerial_phri/interaction/hand_hold_detector.h"
 #include "aerial_phri/interaction/haptic_renderer.h"
+#include "aerial_phri/lockstep/stamped_buffer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 #include "lockstep_topic.h"
 #include "multirotor_controller_params.h"
@@ -116,8 +117,9 @@ class MultirotorController {
   void onReference(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg);
   /// reference/nominal, kept only for ~nominal_fallback (validated as the reference is).
   void onNominal(const trajectory_msgs::MultiDOFJointTrajectoryConstPtr& msg);
-  /// The newest entry of `buffer` stamped before `stamp`, or null.
-  static const Reference* newestBefore(const std::deque<Reference>& buffer, const ros::Time& stamp);
+  /// Inserts a reference stamped `stamp` by the lockstep input rules; false if dropped (out of order).
+  bool insertReference(lockstep::StampedBuffer<TrajectoryPoint>* buffer, const ros::Time& stamp,
+                       const TrajectoryPoint& point);
   void onEstimate(const geometry_msgs::WrenchStampedConstPtr& msg);
   // Haptic mode (multirotor_controller_haptic.cpp).
   void setupHaptic(ros::NodeHandle& pnh);
@@ -231,8 +233,10 @@ class MultirotorController {
   double estimate_max_force_ = 0.0, estimate_max_torque_ = 0.0;
 
   Mode mode_ = Mode::kDisarmed;
-  std::deque<Reference> references_;  // accepted, newest last, a few periods deep
-  std::deque<Reference> nominals_;    // reference/nominal for ~nominal_fallback, newest last
+  // Accepted references and reference/nominal (~nominal_fallback), a few periods deep; the
+  // time-jump tolerance is set from ~time_jump_tolerance at start-up.
+  static constexpr size_t kReferenceDepth = 8;  // periods kept to pick "stamped before t_k"
+  lockstep::StampedBuffer<TrajectoryPoint> references_{kReferenceDepth}, nominals_{kReferenceDepth};
   LockstepSubscriber nominal_sub_;    // not awaited (see ~nominal_fallback)
   bool flying_nominal_ = false;       // reference stale, reference/nominal fresh: flying it
   std::deque<Estimate> estimates_;    // newest last

@@ -198,6 +198,9 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   while (!ns.empty() && ns[0] == '/') ns.erase(0, 1);
   base_frame_ = ns.empty() ? "base_link" : ns + "/base_link";
 
+  const int64_t jump_ns = static_cast<int64_t>(std::llround(1e9 * params_.time_jump_tolerance));
+  references_ = lockstep::StampedBuffer<TrajectoryPoint>(kReferenceDepth, jump_ns);
+  nominals_ = lockstep::StampedBuffer<TrajectoryPoint>(kReferenceDepth, jump_ns);
   reference_in_.name = "reference";
   reference_in_.lockstep = params_.reference_lockstep;
   reference_in_.timeout = params_.reference_timeout;
