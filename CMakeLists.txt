@@ -24,7 +24,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
-add_message_files(FILES RotorSpeeds.msg Push.msg AttitudeThrust.msg ControllerStatus.msg)
+add_message_files(FILES RotorSpeeds.msg Push.msg AppliedPush.msg AttitudeThrust.msg ControllerStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(

@@ -41,6 +41,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>interactive_markers</exec_depend>  <!-- push_teleop's rviz marker (python3-interactive-markers) -->
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

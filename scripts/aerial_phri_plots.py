@@ -8,8 +8,10 @@ the plots show position errors in mm and attitude errors in mrad on their own ax
 
 The report publishes, latched, a std_msgs/String on <ns>/run_info (YAML: the vehicle's URDF text,
 the scripted pushes, the admittance stiffness, the title) that its recorder writes to the bag, so
-`plot_run BAG` needs nothing else; without it, `--urdf` gives the rotor limits and the push topic
-or wrench/true the pushes."""
+`plot_run BAG` needs nothing else; without it, `--urdf` gives the rotor limits. Pushes are shaded
+when they acted: from the simulator's <ns>/push/applied (stamped with the sim time each push acts
+from, a push stamped zero at its arrival), with the run info's scripted pushes the recorder missed;
+in older bags from the push topic; else where wrench/true is non-zero."""
 import bisect
 import json
 import math
@@ -20,7 +22,8 @@ import xml.etree.ElementTree as ET
 RUN_INFO = "run_info"  # <ns>/run_info, std_msgs/String (YAML), latched by the report
 # The topics a report records per vehicle namespace (relative, docs/conventions.md).
 RECORDED_TOPICS = ["odometry", "reference/nominal", "reference", "wrench/true", "wrench/estimate",
-                   "motor_speed/command", "motor_speed/measured", "push", RUN_INFO]
+                   "motor_speed/command", "motor_speed/measured", "push", "push/applied", RUN_INFO]
+APPLIED = "push/applied"  # <ns>/push/applied, aerial_phri/AppliedPush: the pushes as the simulator applied them
 
 
 # --- small SO(3) helpers (quaternions x, y, z, w; R_W_B maps body to world) -------------------
@@ -156,6 +159,20 @@ def _raw_reference(b):
     return k, (tf[:3], tf[3:7], vw[:3], vw[3:])
 
 
+def _raw_applied(b):
+    """The fields of an aerial_phri/AppliedPush (times in s)."""
+    s0, n0, s1, n1 = struct.unpack_from("<IIII", b, 0)
+    o = 16
+    strs = []
+    for _ in range(3):  # source, event, frame_id
+        (n,) = _U32.unpack_from(b, o)
+        strs.append(bytes(b[o + 4:o + 4 + n]).decode())
+        o += 4 + n
+    v = struct.unpack_from("<9d", b, o)
+    return dict(t=s0 + 1e-9 * n0, end=s1 + 1e-9 * n1, source=strs[0], event=strs[1], frame=strs[2],
+                force=v[0:3], torque=v[3:6], point=v[6:9])
+
+
 # header length 38, "conn=" id, "op=" 0x02, "time=" sec/nsec, then the data length
 _MSG_RECORD = struct.Struct("<II5sII3scI5sQI")
 
@@ -253,6 +270,7 @@ class VehicleRun:
         self.true, self.estimate = Stream(), Stream()
         self.command, self.measured = Stream(), Stream()
         self.push_msgs = []  # (stamp s, duration s, force, torque, frame) as the simulator got them
+        self.applied = []  # dicts of <ns>/push/applied (AppliedPush): t, end (s; 0 = held), source, event, frame, force, torque
         self.info = {}  # <ns>/run_info
         self._rows = None
 
@@ -289,27 +307,22 @@ class VehicleRun:
         return bool(self.shaped.keys)
 
     def push_spans(self):
-        """(start, end, label) of every push, s: from the push topic if recorded, else from the
-        run info's scripted pushes, else from the spans where wrench/true is non-zero."""
+        """(start, end, label) of every push, s, when it acted: from the simulator's push/applied
+        (each push from the sim time it was applied: a push stamped zero at its arrival), plus the
+        run info's scripted pushes that have no applied message (sent before the recorder
+        listened: they act at their stamps); without push/applied, from the push topic (older
+        bags) or the run info alone; else the spans where wrench/true is non-zero."""
+        t_last = self.odom.keys[-1] * 1e-9 if self.odom.keys else None
+        if self.applied or (not self.push_msgs and self.info.get("pushes")):
+            return applied_spans(self.applied, self.info.get("pushes") or [], t_last)
         spans = []
         msgs = sorted(self.push_msgs)
-        if not msgs:  # the scripted pushes the report stored (sent before the recorder started)
-            for p in self.info.get("pushes") or []:
-                msgs.append((float(p["t"]), float(p.get("duration", 0.0)), tuple(p.get("force", (0, 0, 0))),
-                             tuple(p.get("torque", (0, 0, 0))), p.get("frame", "world")))
-            msgs.sort()
         for i, (t0, dur, f, tau, frame) in enumerate(msgs):
             if not any(f) and not any(tau):
                 continue  # a release
-            t_next = msgs[i + 1][0] if i + 1 < len(msgs) else (self.odom.keys[-1] * 1e-9 if self.odom.keys else t0)
+            t_next = msgs[i + 1][0] if i + 1 < len(msgs) else (t_last if t_last is not None else t0)
             end = t0 + dur if dur > 0 else t_next
-            parts = []
-            if any(f):
-                parts.append("F [%s] N" % ", ".join("%.3g" % x for x in f))
-            if any(tau):
-                parts.append("tau [%s] N m" % ", ".join("%.3g" % x for x in tau))
-            # A later push replaces this one (the simulator holds one push at a time).
-            spans.append((t0, min(end, t_next), " ".join(parts) + " (%s)" % (frame or "world")))
+            spans.append((t0, min(end, t_next), _push_label(f, tau, frame)))
         if spans or msgs or "pushes" in self.info:  # the report's run info lists every push (maybe none)
             return spans
         # No push record: where wrench/true is non-zero (this includes ground contact).
@@ -330,6 +343,65 @@ class VehicleRun:
         """(omega_min, omega_max) rad/s from the URDF text in the run info, or None."""
         urdf = self.info.get("urdf_text")
         return rotor_limits_from_urdf(urdf) if urdf else None
+
+
+def _push_label(f, tau, frame, source=""):
+    parts = []
+    if any(f):
+        parts.append("F [%s] N" % ", ".join("%.3g" % x for x in f))
+    if any(tau):
+        parts.append("tau [%s] N m" % ", ".join("%.3g" % x for x in tau))
+    return " ".join(parts) + " (%s)" % (frame or "world") + (" from %s" % source if source else "")
+
+
+# A scripted push (run info) and an applied one are the same push when they start this close (s) with the same wrench.
+MATCH_TOLERANCE = 1e-6
+
+
+def applied_spans(applied, scripted, t_last=None):
+    """(start, end, label) of the pushes, s, when they acted, each source on its own (a source's
+    push lasts until its duration ends, its next push or release, or the simulator stopped it
+    beyond the contact stroke; pushes of different sources add and overlap). applied: dicts
+    {t, end, source, event, frame, force, torque} as <ns>/push/applied carries them; scripted: the
+    run info's pushes ({t, duration, force, torque, frame}); one without an applied message (the
+    recorder was not yet listening) acts from its stamp t, as the source of the other scripted
+    pushes (or "run_info"). t_last: the end of the run (s), for pushes still held."""
+    by_source = {}
+    for a in applied:
+        by_source.setdefault(a["source"], []).append(dict(a))
+    script_source = None
+    missing = []
+    for p in scripted:
+        t = float(p["t"])
+        f = tuple(float(x) for x in p.get("force", (0, 0, 0)))
+        tau = tuple(float(x) for x in p.get("torque", (0, 0, 0)))
+        hit = next((a for a in applied if a.get("event") == "accepted" and abs(a["t"] - t) <= MATCH_TOLERANCE
+                    and all(abs(x - y) <= 1e-9 for x, y in zip(tuple(a["force"]) + tuple(a["torque"]), f + tau))),
+                   None)
+        if hit is not None:
+            script_source = hit["source"]
+        else:
+            dur = float(p.get("duration", 0.0))
+            missing.append(dict(t=t, end=t + dur if dur > 0 else 0.0, source=None, event="accepted",
+                                frame=p.get("frame", "world"), force=f, torque=tau))
+    for m in missing:
+        m["source"] = script_source or "run_info"
+        by_source.setdefault(m["source"], []).append(m)
+    spans = []
+    for source, items in by_source.items():
+        items.sort(key=lambda a: a["t"])  # stable: of two at one stamp the later one replaces
+        for i, a in enumerate(items):
+            if a.get("event") != "accepted" or (not any(a["force"]) and not any(a["torque"])):
+                continue  # a release, or the stroke's stop
+            t_next = next((b["t"] for b in items[i + 1:] if b["t"] >= a["t"]), None)
+            if t_next is not None and t_next <= a["t"]:
+                continue  # replaced at once
+            ends = [x for x in (a["end"] if a.get("end", 0) > 0 else None, t_next, t_last) if x is not None]
+            end = min(ends) if ends else a["t"]
+            if end > a["t"]:
+                spans.append((a["t"], end, _push_label(a["force"], a["torque"], a.get("frame"), source)))
+    spans.sort()
+    return spans
 
 
 def rotor_limits_from_urdf(text):
@@ -374,6 +446,8 @@ def read_bag(path, namespaces=None):
             import yaml
             (n,) = _U32.unpack_from(b, 0)
             info[topic[:-len(RUN_INFO) - 1]] = yaml.safe_load(bytes(b[4:4 + n]).decode()) or {}
+        elif topic.endswith("/" + APPLIED) and typ == "aerial_phri/AppliedPush" and topic[:-len(APPLIED) - 1] in runs:
+            runs[topic[:-len(APPLIED) - 1]].applied.append(_raw_applied(b))
         elif topic.endswith("/push") and typ == "aerial_phri/Push" and topic[:-len("/push")] in runs:
             _, sec, nsec = _STAMP.unpack_from(b, 0)
             (n,) = _U32.unpack_from(b, 12)

@@ -78,6 +78,15 @@ void MultirotorSim::setupIo() {
             [this, vi](const ros::MessageEvent<aerial_phri::Push const>& e) { onPush(vi, e); }),
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     world_->pushes(vi).setContactStroke(push_limits_[i].contact_stroke);
+    // What acts, and from when (plots shade it; push_teleop shows it), and the limits a tool
+    // bounds its pushes by.
+    io.push_applied = vnh.advertise<aerial_phri::AppliedPush>("push/applied", 100);
+    const sim::PushLimits& pl = push_limits_[i];
+    vnh.setParam("push/limits/max_force", pl.max_force);
+    vnh.setParam("push/limits/max_torque", pl.max_torque);
+    vnh.setParam("push/limits/max_point", pl.max_point);
+    vnh.setParam("push/limits/max_duration", pl.max_duration);
+    vnh.setParam("push/limits/contact_stroke", pl.contact_stroke);
     io.hand_pose = vnh.subscribe<geometry_msgs::PoseStamped>(
         "hand/pose", 20, [this, vi](const geometry_msgs::PoseStampedConstPtr& m) { onHandPose(vi, m); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());

@@ -13,7 +13,9 @@
  *
  * Per vehicle namespace `<name>/` out: odometry, imu, motor_speed/measured, joint_states,
  * wrench/true (mean external wrench over the period [t_{k-1}, t_k)), hand/wrench (while the hand
- * is engaged); in: motor_speed/command, push, hand/pose. Global: /clock, /tf,
+ * is engaged), push/applied (aerial_phri/AppliedPush: each push as it is applied, stamped with the
+ * sim time it acts from); in: motor_speed/command, push, hand/pose. Parameters set per vehicle:
+ * <name>/push/limits/{max_force, max_torque, max_point, max_duration, contact_stroke} (its limits). Global: /clock, /tf,
  * /sim/lockstep_timeouts and /sim/rejected_messages (std_msgs/UInt64, latched: totals),
  * /sim/rejected_messages/by_topic (std_msgs/String, latched: YAML counts per vehicle/topic).
  *
@@ -50,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include <aerial_phri/AppliedPush.h>
 #include <aerial_phri/Push.h>
 #include <aerial_phri/RotorSpeeds.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -116,6 +119,7 @@ class MultirotorSim {
     LockstepPublisher<sensor_msgs::JointState> joints;
     LockstepPublisher<geometry_msgs::WrenchStamped> wrench, hand_wrench;
     ros::Subscriber push, hand_pose;
+    ros::Publisher push_applied;  // push/applied: what acts, and from when (AppliedPush.msg)
     sim::RotorCommandQueue commands;
     bool command_timed_out = false;
     std::unique_ptr<sim::SensorNoise> noise;
@@ -163,6 +167,9 @@ class MultirotorSim {
   void onPush(int vehicle, const ros::MessageEvent<aerial_phri::Push const>& ev);
   /// Tells the user about pushes that stopped acting (beyond the contact stroke), after a period.
   void reportPushEvents();
+  /// Publishes on <vehicle>/push/applied (AppliedPush.msg).
+  void publishApplied(int vehicle, const std::string& source, const char* event, const std::string& frame,
+                      const aerial_phri::Push* push, int64_t from_ns, int64_t end_ns);
   void onHandPose(int vehicle, const geometry_msgs::PoseStampedConstPtr& msg);
   /// The hand participant's answer (its pose); see onHandPose for anyone else's.
   void onHandAnswer(int participant, const ros::MessageEvent<geometry_msgs::PoseStamped const>& ev);

@@ -158,6 +158,26 @@ void MultirotorSim::onPush(int vi, const ros::MessageEvent<aerial_phri::Push con
   p.start_ns = stampToNs(m.header.stamp);
   p.duration_ns = secondsToNs(m.duration);
   world_->pushes(vi).add(p, source);
+  // It acts from its stamp, or from now if that has passed (PushSchedule: the latest started push
+  // of its source), until its duration ends.
+  publishApplied(vi, source, "accepted", frame.empty() ? "world" : frame, &m, std::max(p.start_ns, world_->timeNs()),
+                 p.duration_ns > 0 ? p.start_ns + p.duration_ns : 0);
+}
+
+void MultirotorSim::publishApplied(int vi, const std::string& source, const char* event, const std::string& frame,
+                                   const aerial_phri::Push* push, int64_t from_ns, int64_t end_ns) {
+  aerial_phri::AppliedPush a;
+  a.stamp.fromNSec(static_cast<uint64_t>(std::max<int64_t>(from_ns, 0)));
+  a.end.fromNSec(static_cast<uint64_t>(std::max<int64_t>(end_ns, 0)));
+  a.source = source;
+  a.event = event;
+  a.frame_id = frame;
+  if (push != nullptr) {
+    a.force = push->force;
+    a.torque = push->torque;
+    a.point = push->point;
+  }
+  io_[vi].push_applied.publish(a);
 }
 
 void MultirotorSim::reportPushEvents() {
@@ -168,6 +188,7 @@ void MultirotorSim::reportPushEvents() {
   for (size_t i = 0; i < io_.size(); ++i) {
     for (const sim::PushEvent& e : world_->pushes(static_cast<int>(i)).takeEvents()) {
       if (e.kind != sim::PushEvent::kBeyondStroke) continue;
+      publishApplied(static_cast<int>(i), e.source, "beyond_stroke", "world", nullptr, e.t_ns, 0);
       if (now - push_warned_wall_[i] < 1.0) continue;
       push_warned_wall_[i] = now;
       ROS_WARN("multirotor_sim: %s/push from %s (started t = %.3f s) stopped acting at t = %.3f s: the vehicle is "
