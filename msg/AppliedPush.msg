@@ -10,6 +10,8 @@
 # event   : "accepted": acts from stamp (a zero wrench: the source releases at stamp);
 #           "beyond_stroke": the source's push stopped acting at stamp (force, torque zero).
 # frame_id, force (N), torque (N m), point (m, body frame): as in the Push.
+# No std_msgs/Header on purpose: the lockstep recorder writes a header-stamped topic once per
+# stamp (a republished state), and two hands applied at the same sim time are two events.
 time stamp
 time end
 string source
