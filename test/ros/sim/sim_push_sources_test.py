@@ -7,6 +7,9 @@
   vehicle then coasts; /hexfree (its own push/contact_stroke 0 = unbounded) is still pushed;
 - /quad (Crazyflie, 0.030 kg): 2 N (7 x its weight) is refused, naming ~push/max_force and the
   vehicle's limit 3 m g = 0.8829 N; 0.5 N is accepted.
+- push/applied (AppliedPush) tells each accepted push with its source and the sim time it acts
+  from (a refused one: nothing), and the stroke's stop within a period of the last pushed state;
+  the vehicle's limits are parameters <ns>/push/limits/... .
 """
 import math
 import os
@@ -22,7 +25,7 @@ from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sim_test_util import Participant, RejectedCounter, TimeoutCounter, urdf_mass_inertia  # noqa: E402
-from aerial_phri.msg import Push  # noqa: E402
+from aerial_phri.msg import AppliedPush, Push  # noqa: E402
 
 URDF = os.path.join(rospkg.RosPack().get_path('aerial_phri'), 'urdf', 'hexarotor_tilted.urdf')
 STROKE = 0.5  # m, config/sim.yaml push/contact_stroke
@@ -46,6 +49,9 @@ class PushSourcesTest(unittest.TestCase):
         seen = []  # (callerid, stamp) of every push on /hexsum/push
         rospy.Subscriber('/hexsum/push', Push, lambda msg: seen.append((msg._connection_header['callerid'],
                                                                           msg.header.stamp.to_sec())))
+        applied = {ns: [] for ns in ('hexsum', 'hexstroke', 'quad')}
+        for ns, store in applied.items():
+            rospy.Subscriber('/%s/push/applied' % ns, AppliedPush, store.append, queue_size=100)
         pubs = {ns: rospy.Publisher('/%s/push' % ns, Push, queue_size=10, latch=True)
                 for ns in ('hexsum', 'hexstroke', 'hexfree', 'quad')}
         other = {'proc': None}
@@ -139,6 +145,26 @@ class PushSourcesTest(unittest.TestCase):
         self.assertIn('quad/push: {total: 1, foreign: 0, invalid: 1', rejected.by_topic)
         self.assertEqual(rejected.value, 1)
         self.assertEqual(timeouts.value, 0)
+
+        # 4. push/applied: what acts, from when, from whom.
+        def show(ns):
+            return [(a.source, a.event, round(a.stamp.to_sec(), 6), round(a.end.to_sec(), 6), a.force.x, a.force.y)
+                    for a in applied[ns]]
+        for ns in applied:
+            print('[applied] %s/push/applied: %s' % (ns, show(ns)))
+        other_src = [c for c in sources if c != me][0]
+        self.assertEqual(sorted(show('hexsum')), sorted([(me, 'accepted', 0.1, 0.0, 1.0, 0.0),
+                                                         (me, 'accepted', 0.3, 0.0, -0.5, 0.0),
+                                                         (other_src, 'accepted', 0.1, 0.5, 0.0, 0.5)]))
+        self.assertEqual(show('quad'), [(me, 'accepted', 0.1, 3.1, 0.0, 0.5)])  # the refused 2 N: none
+        stroke = show('hexstroke')
+        self.assertEqual(stroke[0], (me, 'accepted', 0.1, 0.0, 5.0, 0.0))
+        self.assertEqual(len(stroke), 2)
+        self.assertEqual(stroke[1][:2], (me, 'beyond_stroke'))
+        print('[applied] the stroke stopped the push at %.3f s; last pushed state %.3f s' % (stroke[1][2], t_last))
+        self.assertLessEqual(abs(stroke[1][2] - t_last), 0.002 + 1e-9)
+        self.assertAlmostEqual(rospy.get_param('/quad/push/limits/max_force'), 0.8829, delta=1e-4)
+        self.assertEqual(rospy.get_param('/hexfree/push/limits/contact_stroke'), 0.0)
 
 
 if __name__ == '__main__':
