@@ -147,16 +147,19 @@ class PushSourcesTest(unittest.TestCase):
         self.assertEqual(timeouts.value, 0)
 
         # 4. push/applied: what acts, from when, from whom.
-        def show(ns):
+        def show(ns):  # up to 1.6 s (the vehicles run on: /hexsum leaves its stroke later)
             return [(a.source, a.event, round(a.stamp.to_sec(), 6), round(a.end.to_sec(), 6), a.force.x, a.force.y)
-                    for a in applied[ns]]
+                    for a in applied[ns] if a.stamp.to_sec() <= 1.6]
         for ns in applied:
             print('[applied] %s/push/applied: %s' % (ns, show(ns)))
         other_src = [c for c in sources if c != me][0]
         self.assertEqual(sorted(show('hexsum')), sorted([(me, 'accepted', 0.1, 0.0, 1.0, 0.0),
                                                          (me, 'accepted', 0.3, 0.0, -0.5, 0.0),
                                                          (other_src, 'accepted', 0.1, 0.5, 0.0, 0.5)]))
-        self.assertEqual(show('quad'), [(me, 'accepted', 0.1, 3.1, 0.0, 0.5)])  # the refused 2 N: none
+        quad = show('quad')  # the refused 2 N: nothing; the 0.5 N one, and its stroke's stop (0.1 + 0.245 s)
+        self.assertEqual(quad[0], (me, 'accepted', 0.1, 3.1, 0.0, 0.5))
+        self.assertEqual([q[:2] for q in quad[1:]], [(me, 'beyond_stroke')])
+        self.assertAlmostEqual(quad[1][2], 0.1 + math.sqrt(2.0 * STROKE / (0.5 / 0.030)), delta=0.004)
         stroke = show('hexstroke')
         self.assertEqual(stroke[0], (me, 'accepted', 0.1, 0.0, 5.0, 0.0))
         self.assertEqual(len(stroke), 2)
