@@ -10,7 +10,7 @@ Requirements and checks:
 - each front end is its own source (/hex/push_keyboard, /hex/push_marker), its pushes stamped
   zero ("now") and applied at their arrival (push/applied);
 - the vehicle moves as F/K predicts (admittance K from config/hexarotor_tilted_admittance.yaml):
-  the mean displacement from the nominal reference over the last second of 5 s of pushing is
+  the mean displacement from the nominal reference over the last second of 8 s of pushing is
   F_x/K and F_y/K within 5 % each (admittance_hexarotor.test's margin);
 - wrench/true is the sum of both sources' pushes (|F| within 1e-6 N, the norm: the pushes are in
   world, wrench/true in body); the keyboard's second 'w' (2 steps) replaces only its own push; its
@@ -38,6 +38,10 @@ from visualization_msgs.msg import InteractiveMarkerFeedback
 
 PERIOD = 0.002  # s, the control period (config/sim.yaml control_rate 500 Hz)
 T_PUSH = 12.0  # s sim: after the observer's automatic tare (~9 s) and the admittance's engagement
+# s sim both hands push before the steady displacement is measured (its last second): the
+# observer's estimate converges slowly (97 % of the push after 4 s, 1.39 of 1.43 N), as in
+# admittance_hexarotor.test (its 8 s push, measured in the last second).
+HOLD = 8.0
 
 
 def find_script(name):
@@ -158,7 +162,7 @@ class PushTeleopTest(unittest.TestCase):
             t0 = max(a_kb1.stamp.to_sec(), a_mk1.stamp.to_sec())
             self.assertTrue(term.wait_for("acting since t=%.3f s" % a_kb1.stamp.to_sec(), 30.0),
                             "status line:\n" + term.text()[-400:])
-            self.assertTrue(wait_sim(t0 + 5.0))
+            self.assertTrue(wait_sim(t0 + HOLD))
             # 2. The keyboard pushes harder: only its own push changes.
             n = len(self.applied)
             term.key("w")
@@ -211,7 +215,8 @@ class PushTeleopTest(unittest.TestCase):
         self.assertAlmostEqual(a_kb2.force.x, 2 * step, delta=1e-6)
         self.assertEqual((a_kb3.force.x, a_mk2.force.y), (0.0, 0.0))
 
-        sys.path.insert(0, os.path.dirname(find_script("plot_run")))
+        # The plotting module plot_run imports (the source tree's: devel space holds exec wrappers).
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "..", "scripts"))
         import aerial_phri_plots as plots
         runs, _ = plots.read_bag(bag, ["/hex"])
         run = runs["/hex"]
@@ -219,13 +224,13 @@ class PushTeleopTest(unittest.TestCase):
         print("  bag %s: %d states, %d push/applied" % (bag, len(rows), len(run.applied)))
 
         # F/K: the mean displacement from the nominal reference over the pushes' 5th second.
-        win = [r for r in rows if t0 + 4.0 <= r["t"] <= t0 + 5.0]
+        win = [r for r in rows if t0 + HOLD - 1.0 <= r["t"] <= t0 + HOLD]
         self.assertGreater(len(win), 400)
         dx = sum(r["p"][0] - r["nom"][0][0] for r in win) / len(win)
         dy = sum(r["p"][1] - r["nom"][0][1] for r in win) / len(win)
         dz = sum(r["p"][2] - r["nom"][0][2] for r in win) / len(win)
         print("  displacement over [%.2f, %.2f] s: x %.2f mm (keyboard, F/K = %.2f mm +- 5 %%), y %.2f mm (marker, "
-              "F/K = %.2f mm +- 5 %%), z %.2f mm" % (t0 + 4, t0 + 5, 1000 * dx, 1000 * Fx / K[0], 1000 * dy,
+              "F/K = %.2f mm +- 5 %%), z %.2f mm" % (t0 + HOLD - 1.0, t0 + HOLD, 1000 * dx, 1000 * Fx / K[0], 1000 * dy,
                                                     1000 * Fy / K[1], 1000 * dz))
         self.assertLess(abs(dx - Fx / K[0]), 0.05 * Fx / K[0])
         self.assertLess(abs(dy - Fy / K[1]), 0.05 * Fy / K[1])
