@@ -351,7 +351,8 @@ def _push_label(f, tau, frame, source=""):
         parts.append("F [%s] N" % ", ".join("%.3g" % x for x in f))
     if any(tau):
         parts.append("tau [%s] N m" % ", ".join("%.3g" % x for x in tau))
-    return " ".join(parts) + " (%s)" % (frame or "world") + (" from %s" % source if source else "")
+    who = "the script (run info)" if source == "run_info" else source
+    return " ".join(parts) + " (%s)" % (frame or "world") + (" from %s" % who if who else "")
 
 
 # A scripted push (run info) and an applied one are the same push when they start this close (s) with the same wrench.

@@ -66,7 +66,7 @@ class AppliedSpansTest(unittest.TestCase):
         spans = plots.applied_spans([applied(6.1, "/rostopic_9", force=(0, 0, 2)), applied(7.0, "/rostopic_9")],
                                     scripted, t_last=12.0)
         self.assertEqual([s[:2] for s in spans], [(2.0, 5.0), (6.1, 7.0), (8.0, 10.0)])
-        self.assertIn("from run_info", spans[0][2])
+        self.assertIn("from the script (run info)", spans[0][2])
         # It heard the second one only: the first is shaded from the run info, as the script's source.
         spans = plots.applied_spans([applied(8.0, "/hex/push_script", force=(0, 1.5, 0), end=10.0)], scripted,
                                     t_last=12.0)
