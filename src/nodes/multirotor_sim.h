@@ -15,8 +15,9 @@
  * wrench/true (mean external wrench over the period [t_{k-1}, t_k)), hand/wrench (while the hand
  * is engaged), push/applied (aerial_phri/AppliedPush: each push as it is applied, stamped with the
  * sim time it acts from); in: motor_speed/command, push, hand/pose. Parameters set per vehicle:
- * <name>/push/limits/{max_force, max_torque, max_point, max_duration, contact_stroke} (its limits). Global: /clock, /tf,
- * /sim/lockstep_timeouts and /sim/rejected_messages (std_msgs/UInt64, latched: totals),
+ * <name>/push/limits/{max_force, max_torque, max_point, max_duration, contact_stroke} (its
+ * limits, for tools such as push_teleop). Global: /clock, /tf, /sim/lockstep_timeouts and
+ * /sim/rejected_messages (std_msgs/UInt64, latched: totals),
  * /sim/rejected_messages/by_topic (std_msgs/String, latched: YAML counts per vehicle/topic).
  *
  * Lockstep: for t_k publish /clock then every vehicle's state, wait until every active
