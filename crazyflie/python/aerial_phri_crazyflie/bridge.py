@@ -14,8 +14,6 @@ import threading
 import time
 
 import rospy
-import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu
 from std_msgs.msg import String
@@ -123,7 +121,7 @@ class CrazyflieBridge(object):
         ns = rospy.get_namespace().strip('/')
         self.world_frame = str(P('world_frame', 'world'))
         self.body_frame = str(P('body_frame', (ns + '/base_link') if ns else 'base_link'))
-        self.publish_tf = bool(P('publish_tf', True))
+        self.publish_tf = bool(P('publish_tf', False))
 
         self.lock = threading.RLock()
         self.counts = collections.OrderedDict((k, 0) for k in (
@@ -148,7 +146,10 @@ class CrazyflieBridge(object):
         self.imu_pub = rospy.Publisher('imu', Imu, queue_size=10, tcp_nodelay=True)
         self.measured_pub = rospy.Publisher('motor_speed/measured', RotorSpeeds, queue_size=10, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=2, latch=True)
-        self.tf = tf2_ros.TransformBroadcaster() if self.publish_tf else None
+        if self.publish_tf:
+            rospy.logwarn('crazyflie_bridge: ~publish_tf true, but tf is not published by this Python node (Debian '
+                          '12 ships no Python tf2_msgs); run a tf relay from odometry if rviz needs world -> %s'
+                          % self.body_frame)
         if self.level == 'attitude':
             rospy.Subscriber('command/attitude_thrust', AttitudeThrust, self.on_attitude, queue_size=10, tcp_nodelay=True)
         else:
@@ -308,13 +309,6 @@ class CrazyflieBridge(object):
         self.odom_pub.publish(o)
         self.imu_pub.publish(i)
         self.measured_pub.publish(r)
-        if self.tf is not None:
-            t = TransformStamped()
-            t.header = o.header
-            t.child_frame_id = self.body_frame
-            t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = p
-            t.transform.rotation = o.pose.pose.orientation
-            self.tf.sendTransform(t)
 
     # -- commands out
     def may_command(self):

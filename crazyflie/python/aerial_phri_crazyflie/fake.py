@@ -106,6 +106,10 @@ class FakeCrazyflie(object):
         self.setpoints_after_mute = 0
         self.waits_timed_out = 0
         self.imu_by_stamp = {}
+        self.last_state_ns, self.last_answer = None, None
+        self.wait_for_client = bool(p('wait_for_client', True))
+        self.wait_for_blocks = int(p('wait_for_blocks', 3))
+        self.motors_injected = False
         self.server = CrtpServer((p('bind_address', '127.0.0.1'), int(p('port', 19850))), LOG_SPEC, PARAM_SPEC)
         self.server.on_setpoint = self.on_setpoint
         self.server.on_param = self.on_param
@@ -188,6 +192,7 @@ class FakeCrazyflie(object):
 
     def on_inject(self, m):
         values = json.loads(m.data)
+        self.motors_injected = self.motors_injected or any(k.startswith('motor.') for k in values)
         with self.server.lock:
             for name, v in values.items():
                 self.server.log_by_name[name].value = v
@@ -222,8 +227,9 @@ class FakeCrazyflie(object):
                 self.pwm = [self.motor_set['m%d' % i] for i in range(1, 5)]
             else:
                 self.pwm = self.ctl.update(self.effective_setpoint(), rpy_deg, gyro_dps, dt)
-            for i, v in enumerate(self.pwm):
-                self.server.log_by_name['motor.m%d' % (i + 1)].value = v
+            if not self.motors_injected:
+                for i, v in enumerate(self.pwm):
+                    self.server.log_by_name['motor.m%d' % (i + 1)].value = v
             return list(self.pwm)
 
     # -- sim mode
@@ -236,6 +242,14 @@ class FakeCrazyflie(object):
 
     def on_odometry(self, o):
         t_ns = o.header.stamp.to_nsec()
+        if t_ns == self.last_state_ns and self.last_answer is not None:
+            self.command_pub.publish(self.last_answer)  # the simulator republished t_k (a timeout)
+            return
+        # Hold the first state until a client runs its log blocks: the flight starts with the
+        # bridge connected (the simulator waits, republishing t_0).
+        while self.wait_for_client and len(self.server.started_blocks()) < self.wait_for_blocks \
+                and not rospy.is_shutdown():
+            time.sleep(0.01)
         deadline = time.time() + 0.2
         imu = None
         while imu is None and time.time() < deadline and not rospy.is_shutdown():
@@ -277,6 +291,7 @@ class FakeCrazyflie(object):
         out = RotorSpeeds()
         out.header.stamp = o.header.stamp
         out.angular_velocities = [self.curve.omega_from_pwm(pwm[self.motor_map[i]]) for i in range(4)]
+        self.last_state_ns, self.last_answer = t_ns, out
         self.command_pub.publish(out)
 
     # -- scripted mode
