@@ -25,7 +25,7 @@ PKGS=(
   colcon python3-colcon-ros python3-colcon-cmake python3-colcon-bash
   python3-colcon-test-result
   rviz xvfb xauth libgl1-mesa-dri imagemagick  # rviz:=true, and rviz under Xvfb (scripts/screenshot_rviz.sh, rviz config test)
-  python3-venv  # the MAVLink bridge's pinned pymavlink venv (scripts/mavlink_venv.sh)
+  python3-venv  # the bridges' pinned venvs: pymavlink (scripts/mavlink_venv.sh), cflib (scripts/crazyflie_venv.sh)
 )
 
 missing=()

@@ -141,6 +141,7 @@ class CrazyflieBridge(object):
         self.last_command_wall = 0.0
         self.yaw_now = 0.0
         self.next_connect = 0.0
+        self.connecting = False
 
         self.odom_pub = rospy.Publisher('odometry', Odometry, queue_size=10, tcp_nodelay=True)
         self.imu_pub = rospy.Publisher('imu', Imu, queue_size=10, tcp_nodelay=True)
@@ -166,11 +167,10 @@ class CrazyflieBridge(object):
         self.cf.connection_failed.add_callback(lambda uri, msg: self.on_disconnected('connection failed: %s' % msg))
         self.cf.connection_lost.add_callback(lambda uri, msg: self.on_disconnected('connection lost: %s' % msg))
         self.cf.disconnected.add_callback(lambda uri: self.on_disconnected('disconnected'))
+        self.connect()
         # Link monitor and keep-alive on the wall clock (a rospy.Timer would follow /clock).
         threading.Thread(target=self.tick_loop, daemon=True).start()
-        self.status_timer = threading.Thread(target=self.status_loop, daemon=True)
-        self.status_timer.start()
-        self.connect()
+        threading.Thread(target=self.status_loop, daemon=True).start()
 
     # -- link
     def _wrap(self, link):
@@ -178,13 +178,19 @@ class CrazyflieBridge(object):
 
     def connect(self):
         rospy.loginfo('crazyflie_bridge: connecting to %s', self.uri)
-        self.next_connect = time.monotonic() + max(self.reconnect_period, 5.0)
+        with self.lock:
+            self.connecting = True
+            # A connection (TOC and parameter download) gets 5 s before the next attempt.
+            self.next_connect = time.monotonic() + max(self.reconnect_period, 5.0)
         self.cf.open_link(self.uri)
 
     def on_disconnected(self, why):
         with self.lock:
+            if self.connecting and not self.connected and why == 'disconnected':
+                return  # cflib closes any previous link when it opens one
             was = self.connected
             self.connected = False
+            self.connecting = False
             self.block_sizes = {}
             self.next_connect = time.monotonic() + self.reconnect_period
         if was:
@@ -212,6 +218,7 @@ class CrazyflieBridge(object):
                 self.cf.log.add_config(lc)
                 self.block_sizes[lc.id] = 4 + sum(TYPE_SIZE[f] for _, f in dict(BLOCKS)[lc.name])
             self.connected = True
+            self.connecting = False
             self.counts['connects'] += 1
             self.samples = {}
         for lc in configs:
