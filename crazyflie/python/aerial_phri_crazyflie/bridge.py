@@ -117,6 +117,12 @@ class CrazyflieBridge(object):
         self.clock = BoardClock(P('clock/resync_threshold', 0.1))
         self.unwrap = TimestampUnwrapper()
         self.auto_arm = bool(P('arm_on_connect', False))
+        self.board_params = P('board_params', {}) or {}
+        if not isinstance(self.board_params, dict) or not all(
+                isinstance(k, str) and '.' in k and isinstance(v, (int, float)) and not isinstance(v, bool)
+                and math.isfinite(v) for k, v in self.board_params.items()):
+            raise ValueError('~board_params = %r: a map of Crazyflie parameter names (group.name) to finite '
+                             'numbers' % (self.board_params,))
         self.command_source = str(P('command_source', ''))
         ns = rospy.get_namespace().strip('/')
         self.world_frame = str(P('world_frame', 'world'))
@@ -221,6 +227,13 @@ class CrazyflieBridge(object):
             self.connecting = False
             self.counts['connects'] += 1
             self.samples = {}
+        ptoc = self.cf.param.toc
+        for name in sorted(self.board_params):
+            if ptoc.get_element_by_complete_name(name) is None:
+                rospy.logerr('crazyflie_bridge: ~board_params: the Crazyflie has no parameter %s: not set' % name)
+                continue
+            self.cf.param.set_value(name, self.board_params[name])
+            rospy.loginfo('crazyflie_bridge: set Crazyflie parameter %s = %s' % (name, self.board_params[name]))
         for lc in configs:
             lc.start()
         rospy.loginfo('crazyflie_bridge: connected to %s, %d log blocks at %d ms', uri, len(configs), self.period_ms)

@@ -52,7 +52,11 @@ LOG_SPEC = ([('stateEstimate.' + n, crtp.LOG_FLOAT, 0.0) for n in ('x', 'y', 'z'
 PARAM_SPEC = ([('motorPowerSet.enable', crtp.PARAM_UINT8, 0)] +
               [('motorPowerSet.m%d' % i, crtp.PARAM_UINT16, 0) for i in range(1, 5)] +
               [('flightmode.stabModeYaw', crtp.PARAM_UINT8, 0), ('commander.enHighLevel', crtp.PARAM_UINT8, 0),
-               ('stabilizer.controller', crtp.PARAM_UINT8, 1)])
+               ('stabilizer.controller', crtp.PARAM_UINT8, 1)] +
+              # The on-board PID gains under the firmware's names (attitude_pid_controller.c).
+              [('%s.%s_%s' % (group, axis, g), crtp.PARAM_FLOAT, DEFAULT_GAINS[axis + suffix][i])
+               for group, suffix in (('pid_attitude', ''), ('pid_rate', '_rate'))
+               for axis in ('roll', 'pitch', 'yaw') for i, g in enumerate(('kp', 'ki', 'kd'))])
 
 
 def rpy_from_quat(x, y, z, w):
@@ -111,6 +115,10 @@ class FakeCrazyflie(object):
         self.wait_for_blocks = int(p('wait_for_blocks', 3))
         self.motors_injected = False
         self.server = CrtpServer((p('bind_address', '127.0.0.1'), int(p('port', 19850))), LOG_SPEC, PARAM_SPEC)
+        for group, pids in (('pid_attitude', self.ctl.att), ('pid_rate', self.ctl.rate)):
+            for axis, pid in zip(('roll', 'pitch', 'yaw'), pids):
+                for g in ('kp', 'ki', 'kd'):
+                    self.server.param_by_name['%s.%s_%s' % (group, axis, g)].value = getattr(pid, g)
         self.server.on_setpoint = self.on_setpoint
         self.server.on_param = self.on_param
         self.server.on_arm = self.on_arm
@@ -161,6 +169,11 @@ class FakeCrazyflie(object):
         with self.lock:
             if name.startswith('motorPowerSet.'):
                 self.motor_set[name.split('.')[1]] = int(value)
+            elif name.startswith('pid_attitude.') or name.startswith('pid_rate.'):
+                group, key = name.split('.')
+                axis, gain = key.split('_')
+                pid = (self.ctl.att if group == 'pid_attitude' else self.ctl.rate)[('roll', 'pitch', 'yaw').index(axis)]
+                setattr(pid, gain, float(value))
 
     def on_arm(self, arm):
         with self.lock:

@@ -24,10 +24,12 @@ from flight_test import Recorder, dist, quat_angle, rms  # noqa: E402
 END_TIME = 20.0
 HOVER = (5.0, 8.0)
 STEPS = ((8.0, (0.5, 0.5), (0.0, 0.0)), (14.0, (0.0, 0.0), (0.5, 0.5)))
-# Direct run (lockstep, docs/conventions.md noise, model 10 % light), measured: see the bounds'
-# comments. Bound = measured + margin.
-DIRECT = {'hover_rms': 0.004, 'hover_max': 0.010, 'att_rms': 0.01, 'overshoot': 0.08, 'settle': 2.2}
-CRTP = dict(DIRECT)  # replaced below by the through-the-wire measured + margin once measured
+# Bounds = measured (lockstep, docs/conventions.md noise, model 10 % light) + margin.
+# Direct run measured: 5.69 mm, 12.2 mm, 0.0046 rad, 5.0 %, 1.40 s.
+DIRECT = {'hover_rms': 0.0065, 'hover_max': 0.015, 'att_rms': 0.007, 'overshoot': 0.065, 'settle': 1.8}
+# Through CRTP measured: 5.70 mm, 12.5 mm, 0.0044 rad, 6.4 %, 1.38 s (on-board attitude kp 10,
+# closed_loop_crazyflie.yaml; with the stock kp 6: 20 % and 3.2-3.8 s, beyond the requirement).
+CRTP = {'hover_rms': 0.0065, 'hover_max': 0.015, 'att_rms': 0.007, 'overshoot': 0.085, 'settle': 1.8}
 
 
 def metrics(s):
@@ -70,7 +72,7 @@ class CrazyflieSteps(unittest.TestCase):
         print('[%s] %d states to %.0f s sim in %.1f s wall; lockstep timeouts %d' %
               (mode, len(s), END_TIME, time.time() - wall0, rec.timeouts))
         bound = DIRECT if mode == 'direct' else {k: 1.5 * v for k, v in DIRECT.items()}
-        for k, unit, scale in (('hover_rms', 'mm', 1e3), ('hover_max', 'mm', 1e3), ('att_rms', 'rad', 1.0),
+        for k, unit, scale in (('hover_rms', 'mm', 1e3), ('hover_max', 'mm', 1e3), ('att_rms', 'mrad', 1e3),
                                ('overshoot', '% of the step', 100.0), ('settle', 's (2 %)', 1.0)):
             print('  %-9s %8.3f %s   (direct bound %.3f%s)' % (k, scale * m[k], unit, scale * DIRECT[k],
                                                               '' if mode == 'direct' else
@@ -80,7 +82,9 @@ class CrazyflieSteps(unittest.TestCase):
         rate = 500.0 if mode == 'direct' else 100.0
         self.assertGreater(m['n_hover'], 0.9 * (HOVER[1] - HOVER[0]) * rate)
         for k in ('hover_rms', 'hover_max', 'att_rms', 'overshoot', 'settle'):
-            self.assertLess(m[k], bound[k], k)
+            self.assertLess(m[k], bound[k], k)  # the requirement (crtp) / the direct bound
+            if mode == 'crtp':
+                self.assertLess(m[k], CRTP[k], k)  # measured + margin through the wire
         if mode == 'crtp':
             self.assertEqual(status.get('link'), 'healthy')
             self.assertEqual(int(status.get('rx_rejected', -1)), 0)
