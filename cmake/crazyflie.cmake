@@ -57,6 +57,9 @@ if(AERIAL_PHRI_CRAZYFLIE)
   endforeach()
 
   if(CATKIN_ENABLE_TESTING)
+    # The pure-Python pieces (clock port, curve, setpoint conversion, on-board PID), no ROS master.
+    add_test(NAME crazyflie_python_units
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/crazyflie/crazyflie_units_test.py)
     find_package(rostest REQUIRED)
     file(GLOB CRAZYFLIE_ROSTESTS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/crazyflie/*.test)
