@@ -218,10 +218,29 @@ class Wire(unittest.TestCase):
         self.assertEqual(len(after), 0)
         self.assertTrue(rospy.ServiceProxy('/cf/crazyflie_bridge/arm', SetBool)(True).success)
         self.wait('re-armed', lambda: self.fake.get('armed') is True and self.fake.get('estop') is False, 3.0)
+        time.sleep(0.3)
+
+        # --- 7. the controller falls silent: keep-alives for command_timeout (0.3 s) only, then the
+        # Crazyflie's commander watchdog stops the motors 2 s after the last setpoint.
+        keep0 = int(self.status['tx_keepalive'])
         stop.set()
         th.join()
+        t_stop = time.time()
+        time.sleep(1.0)
+        f = dict(self.fake)
+        n_keep = int(self.status['tx_keepalive']) - keep0
+        print('controller silent: %d keep-alive(s), last setpoint %.3f s after the last command (command_timeout '
+              '0.3 s); fake pwm 1 s later %s' % (n_keep, f['last_setpoint_wall'] - t_stop, f['pwm']))
+        self.assertGreaterEqual(n_keep, 1)
+        self.assertLessEqual(n_keep, 3)
+        self.assertLess(f['last_setpoint_wall'] - t_stop, 0.3 + 0.05)
+        self.assertNotEqual(f['pwm'], [0, 0, 0, 0])  # 0.5-2 s: levelled, still flying
+        self.wait('the watchdog stops the motors', lambda: self.fake['pwm'] == [0, 0, 0, 0], 3.0)
+        print('commander watchdog: motors off %.2f s after the last setpoint (firmware: 2 s)'
+              % (time.time() - f['last_setpoint_wall']))
+        self.assertGreater(time.time() - f['last_setpoint_wall'], 1.9)
 
-        # --- 7. bench motor level: motorPowerSet.* through the curve
+        # --- 8. bench motor level: motorPowerSet.* through the curve
         self.wait('motor bridge healthy', lambda: self.motor_status.get('link') == 'healthy' and self.motor_status.get('armed') == '1')
         self.wait('motor override enabled', lambda: self.fake_motor.get('motor_set', {}).get('enable') == 1, 5.0)
         omega = [1000.0, 1500.0, 2000.0, 2400.0]
