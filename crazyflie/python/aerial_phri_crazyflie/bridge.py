@@ -67,6 +67,8 @@ class CrazyflieBridge(object):
     def __init__(self):
         import cflib.crtp
         from cflib.crazyflie import Crazyflie
+        from . import quiet_rospy_deprecations
+        quiet_rospy_deprecations()  # cflib's __init__ turned DeprecationWarnings to 'always'
         self._cflib_crtp = cflib.crtp
         P = lambda n, d=None: rospy.get_param('~' + n, d)  # noqa: E731
         self.uri = str(P('uri', 'radio://0/80/2M/E7E7E7E7E7'))

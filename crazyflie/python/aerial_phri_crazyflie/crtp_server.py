@@ -110,7 +110,8 @@ class CrtpServer(object):
     def send_log(self, block, t_ms):
         """One LOG_DATA packet of a started block with board time t_ms (24 bits kept)."""
         ts = int(t_ms) & 0xFFFFFF
-        data = b''.join(pack_value(t, e.value) for e, t in block.vars)
+        with self.lock:
+            data = b''.join(pack_value(t, e.value) for e, t in block.vars)
         self.send(crtp.PORT_LOGGING, crtp.LOG_DATA,
                   bytes([block.ident, ts & 0xFF, (ts >> 8) & 0xFF, (ts >> 16) & 0xFF]) + data)
         self.counts['tx_log'] += 1
@@ -156,10 +157,12 @@ class CrtpServer(object):
                 if self.client is None or addr != self.client:
                     self.client = addr  # a (re)connecting client
                 self.counts['rx'] += 1
-                try:
-                    self._handle(data[0], bytes(data[1:]))
-                except (IndexError, struct.error, KeyError, ValueError):
-                    self.counts['rx_unknown'] += 1
+            # The callbacks (on_setpoint, ...) run without self.lock: their owner takes its own
+            # lock and may call back into this server (lock order owner -> server only).
+            try:
+                self._handle(data[0], bytes(data[1:]))
+            except (IndexError, struct.error, KeyError, ValueError):
+                self.counts['rx_unknown'] += 1
 
     def _handle(self, h, d):
         port, ch = crtp.split_header(h)
@@ -177,13 +180,15 @@ class CrtpServer(object):
         elif port in (crtp.PORT_LOGGING, crtp.PORT_PARAM) and ch == crtp.TOC_CHANNEL:
             self._toc(port, d)
         elif port == crtp.PORT_LOGGING and ch == crtp.LOG_SETTINGS:
-            self._log_settings(d)
+            with self.lock:
+                self._log_settings(d)
         elif port == crtp.PORT_PARAM and ch == crtp.PARAM_READ:
             e = self.param_toc[struct.unpack('<H', d[:2])[0]]
             self.send(port, ch, d[:2] + b'\0' + pack_param(e))
         elif port == crtp.PORT_PARAM and ch == crtp.PARAM_WRITE:
             e = self.param_toc[struct.unpack('<H', d[:2])[0]]
-            e.value = struct.unpack(crtp.PARAM_TYPES[e.ctype], d[2:])[0]
+            with self.lock:
+                e.value = struct.unpack(crtp.PARAM_TYPES[e.ctype], d[2:])[0]
             self.on_param(e.full, e.value)
             self.send(port, ch, d[:2] + pack_param(e))
         elif port == crtp.PORT_COMMANDER and ch == 0 and len(d) == 14:

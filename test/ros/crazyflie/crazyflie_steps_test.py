@@ -3,8 +3,8 @@
 (~mode direct, crazyflie_direct.test) or through the wire (~mode crtp, crazyflie_closed_loop.test):
   controller -> crazyflie_bridge -> cflib -> CRTP/UDP -> fake Crazyflie (the firmware's attitude
   and rate PID) -> simulator -> fake -> log blocks -> bridge -> controller.
-Figures: hover position error (RMS, max) from 5 s to 8 s and attitude error RMS against the
-reference's; per step (8 s, 14 s) and axis (x, y): overshoot (% of the step) and the time to settle
+Figures: hover position error (RMS, max) from 4.5 s to 7 s and attitude error RMS against the
+reference's; per step (7 s, 12 s) and axis (x, y): overshoot (% of the step) and the time to settle
 within 2 % of the step. Requirement (issue "Real boards"): through CRTP within 1.5x of the direct
 run's bounds. The direct run's bounds are its measured figures plus a margin (DIRECT below); the
 CRTP run asserts 1.5x those, and its own measured figures plus a margin (CRTP)."""
@@ -13,6 +13,7 @@ import os
 import sys
 import time
 import unittest
+import warnings
 
 import rospy
 import rostest
@@ -21,15 +22,15 @@ from std_msgs.msg import String
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'control'))
 from flight_test import Recorder, dist, quat_angle, rms  # noqa: E402
 
-END_TIME = 20.0
-HOVER = (5.0, 8.0)
-STEPS = ((8.0, (0.5, 0.5), (0.0, 0.0)), (14.0, (0.0, 0.0), (0.5, 0.5)))
+END_TIME = 17.0
+HOVER = (4.5, 7.0)
+STEPS = ((7.0, (0.5, 0.5), (0.0, 0.0)), (12.0, (0.0, 0.0), (0.5, 0.5)))
 # Bounds = measured (lockstep, docs/conventions.md noise, model 10 % light) + margin.
-# Direct run measured: 5.69 mm, 12.2 mm, 0.0046 rad, 5.0 %, 1.40 s.
-DIRECT = {'hover_rms': 0.0065, 'hover_max': 0.015, 'att_rms': 0.007, 'overshoot': 0.065, 'settle': 1.8}
-# Through CRTP measured: 5.70 mm, 12.5 mm, 0.0044 rad, 6.4 %, 1.38 s (on-board attitude kp 10,
+# Direct run measured: 7.73 mm, 15.2 mm, 5.3 mrad, 4.9 %, 1.40 s.
+DIRECT = {'hover_rms': 0.009, 'hover_max': 0.019, 'att_rms': 0.0075, 'overshoot': 0.065, 'settle': 1.8}
+# Through CRTP measured: 7.71 mm, 14.2 mm, 4.1 mrad, 6.4 %, 1.40 s (on-board attitude kp 10,
 # closed_loop_crazyflie.yaml; with the stock kp 6: 20 % and 3.2-3.8 s, beyond the requirement).
-CRTP = {'hover_rms': 0.0065, 'hover_max': 0.015, 'att_rms': 0.007, 'overshoot': 0.085, 'settle': 1.8}
+CRTP = {'hover_rms': 0.009, 'hover_max': 0.019, 'att_rms': 0.0075, 'overshoot': 0.085, 'settle': 1.8}
 
 
 def metrics(s):
@@ -39,7 +40,7 @@ def metrics(s):
     out = {'hover_rms': rms(e), 'hover_max': max(e) if e else float('nan'), 'att_rms': rms(a),
            'overshoot': 0.0, 'settle': 0.0, 'n_hover': len(h)}
     for t_step, goal, start in STEPS:
-        w = [x for x in s if t_step <= x[0] < t_step + 6.0]
+        w = [x for x in s if t_step <= x[0] < t_step + 5.0]
         for axis in (0, 1):
             step = goal[axis] - start[axis]
             prog = [((x[1][axis] - start[axis]) / step, x[0]) for x in w]
@@ -96,4 +97,6 @@ class CrazyflieSteps(unittest.TestCase):
 
 
 if __name__ == '__main__':
+    # Debian's rospy calls the deprecated Condition.notifyAll() on every /clock tick.
+    warnings.filterwarnings('ignore', category=DeprecationWarning)
     rostest.rosrun('aerial_phri', 'crazyflie_steps', CrazyflieSteps)

@@ -10,6 +10,7 @@ import math
 import threading
 import time
 import unittest
+import warnings
 
 import rospy
 import rostest
@@ -265,4 +266,6 @@ class Wire(unittest.TestCase):
 
 
 if __name__ == '__main__':
+    # Debian's rospy calls the deprecated Condition.notifyAll() on every /clock tick.
+    warnings.filterwarnings('ignore', category=DeprecationWarning)
     rostest.rosrun('aerial_phri', 'crazyflie_wire', Wire)
