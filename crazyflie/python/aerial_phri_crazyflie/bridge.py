@@ -71,24 +71,31 @@ class CrazyflieBridge(object):
         quiet_rospy_deprecations()  # cflib's __init__ turned DeprecationWarnings to 'always'
         self._cflib_crtp = cflib.crtp
         P = lambda n, d=None: rospy.get_param('~' + n, d)  # noqa: E731
+
+        def N(name, default):
+            """A numeric parameter, or a ValueError naming it."""
+            v = P(name, default)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise ValueError('~%s = %r must be a finite number' % (name, v))
+            return v
         self.uri = str(P('uri', 'radio://0/80/2M/E7E7E7E7E7'))
         if not (self.uri.startswith('radio://') or self.uri.startswith('udp://') or self.uri.startswith('usb://')):
             raise ValueError('~uri = %r: must start with radio://, udp:// or usb://' % self.uri)
         self.level = str(P('command_level', 'attitude'))
         if self.level not in ('attitude', 'motor'):
             raise ValueError('~command_level = %r: must be attitude or motor (bench only)' % self.level)
-        self.rotor_count = int(P('rotor_count', 4))
+        self.rotor_count = int(N('rotor_count', 4))
         self.motor_map = [int(m) for m in P('motor_map', [0, 1, 2, 3])]
         if self.rotor_count != 4 or sorted(self.motor_map) != [0, 1, 2, 3]:
             raise ValueError('~motor_map = %r: must be a permutation of 0..3 (rotor i -> motor M(map[i]+1)), '
                              'rotor_count 4' % (self.motor_map,))
-        self.curve = ThrustCurve(P('thrust_curve/omega_max', 2500.0), P('thrust_curve/model_factor', 1.0),
-                                 P('thrust_curve/max_thrust', 0.575), '~thrust_curve')
-        self.sp = SetpointParams(yaw_gain=P('attitude/yaw_gain', 2.0), max_tilt=P('attitude/max_tilt', 0.5),
-                                 max_yaw_rate=P('attitude/max_yaw_rate', 3.0),
-                                 max_body_rate=P('attitude/max_body_rate', 20.0), max_pwm=int(P('attitude/max_pwm', 60000)))
-        self.limits = StateLimits(P('limits/max_position', 100.0), P('limits/max_velocity', 20.0),
-                                  math.degrees(P('limits/max_body_rate', 35.0)), P('limits/max_acceleration', 160.0) / 9.81)
+        self.curve = ThrustCurve(N('thrust_curve/omega_max', 2500.0), N('thrust_curve/model_factor', 1.0),
+                                 N('thrust_curve/max_thrust', 0.575), '~thrust_curve')
+        self.sp = SetpointParams(yaw_gain=N('attitude/yaw_gain', 2.0), max_tilt=N('attitude/max_tilt', 0.5),
+                                 max_yaw_rate=N('attitude/max_yaw_rate', 3.0),
+                                 max_body_rate=N('attitude/max_body_rate', 20.0), max_pwm=int(N('attitude/max_pwm', 60000)))
+        self.limits = StateLimits(N('limits/max_position', 100.0), N('limits/max_velocity', 20.0),
+                                  math.degrees(N('limits/max_body_rate', 35.0)), N('limits/max_acceleration', 160.0) / 9.81)
         for name, v, lo, hi in (('attitude/yaw_gain', self.sp.yaw_gain, 0.0, 100.0),
                                 ('attitude/max_tilt', self.sp.max_tilt, 0.01, 1.2),
                                 ('attitude/max_yaw_rate', self.sp.max_yaw_rate, 0.01, 20.0),
@@ -96,16 +103,21 @@ class CrazyflieBridge(object):
                                 ('attitude/max_pwm', self.sp.max_pwm, 1000, 65535)):
             if not (isinstance(v, (int, float)) and math.isfinite(v) and lo <= v <= hi):
                 raise ValueError('~%s = %r must be in [%g, %g]' % (name, v, lo, hi))
-        self.period_ms = int(P('log/period_ms', 10))
+        for name in ('max_position', 'max_velocity', 'max_body_rate', 'max_acceleration'):
+            if N('limits/' + name, 1.0) <= 0.0:
+                raise ValueError('~limits/%s must be > 0' % name)
+        self.period_ms = int(N('log/period_ms', 10))
         if self.period_ms < 10 or self.period_ms > 2540 or self.period_ms % 10:
             raise ValueError('~log/period_ms = %r: a multiple of 10 in [10, 2540] (the log protocol counts '
                              'periods in 10 ms)' % self.period_ms)
-        self.pair_window_ms = int(P('log/pair_window_ms', 5))
-        self.link_timeout = float(P('link_timeout', 0.3))
-        self.keepalive_period = float(P('keepalive_period', 0.1))
-        self.command_timeout = float(P('command_timeout', 0.3))
-        self.command_max_age = float(P('command_max_age', 0.1))
-        self.reconnect_period = float(P('reconnect_period', 1.0))
+        self.pair_window_ms = int(N('log/pair_window_ms', 5))
+        if not 0 <= self.pair_window_ms < self.period_ms:
+            raise ValueError('~log/pair_window_ms = %r must be in [0, log/period_ms)' % self.pair_window_ms)
+        self.link_timeout = float(N('link_timeout', 0.3))
+        self.keepalive_period = float(N('keepalive_period', 0.1))
+        self.command_timeout = float(N('command_timeout', 0.3))
+        self.command_max_age = float(N('command_max_age', 0.1))
+        self.reconnect_period = float(N('reconnect_period', 1.0))
         for name, v, lo, hi in (('link_timeout', self.link_timeout, 0.02, 10.0),
                                 ('keepalive_period', self.keepalive_period, 0.01, 0.4),
                                 ('command_timeout', self.command_timeout, 0.01, 0.45),
@@ -116,7 +128,7 @@ class CrazyflieBridge(object):
         self.stamps = str(P('stamps', 'synced'))
         if self.stamps not in ('synced', 'board', 'arrival'):
             raise ValueError('~stamps = %r: synced | board | arrival' % self.stamps)
-        self.clock = BoardClock(P('clock/resync_threshold', 0.1))
+        self.clock = BoardClock(N('clock/resync_threshold', 0.1))
         self.unwrap = TimestampUnwrapper()
         self.auto_arm = bool(P('arm_on_connect', False))
         self.board_params = P('board_params', {}) or {}
@@ -434,6 +446,15 @@ class CrazyflieBridge(object):
                     and now - self.last_command_wall <= self.command_timeout):
                 self.send_setpoint(self.last_setpoint, now, keepalive=True)
             reconnect = not self.connected and time.monotonic() >= self.next_connect
+            # A UDP link never reports a loss (and a restarted Crazyflie does not know our log
+            # blocks): silent for reconnect_after -> open the link again.
+            if (self.connected and self.last_rx_wall is not None
+                    and now - self.last_rx_wall > max(2.0, 2.0 * self.link_timeout)):
+                rospy.logerr('crazyflie_bridge: no log data for %.1f s: reconnecting' % (now - self.last_rx_wall))
+                self.connected = False
+                self.block_sizes = {}
+                self.last_rx_wall = None
+                reconnect = True
         if reconnect:
             try:
                 self.cf.close_link()

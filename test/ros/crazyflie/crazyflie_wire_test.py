@@ -186,11 +186,11 @@ class Wire(unittest.TestCase):
                 time.sleep(0.01)
         th = threading.Thread(target=commander, daemon=True)
         th.start()
-        time.sleep(0.5)
+        time.sleep(0.3)
         self.mute.publish(Bool(data=True))
         self.wait('fake muted', lambda: self.fake.get('mute_wall') is not None, 3.0)
         n_odom = len(self.odom)
-        time.sleep(1.2)
+        time.sleep(0.8)
         f = dict(self.fake)
         gap = f['last_setpoint_wall'] - f['mute_wall']
         print('link loss: last setpoint %.3f s after the downlink stopped (%d setpoints after it); link_timeout %.2f s; '
