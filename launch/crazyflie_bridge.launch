@@ -22,6 +22,16 @@
   <arg name="stamps" default="" doc="overrides the config's: synced | board | arrival"/>
   <arg name="manager" default="crazyflie_manager"/>
 
+  <!-- Parse-time checks (a bad value stops roslaunch with exit 1 and the valid values listed). -->
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="law" value="$(eval law if controller else '')"/>
+    <arg name="timeline" value="$(eval timeline if timeline_file.endswith('/config/timeline_' + timeline + '.yaml') else '')"/>
+    <arg name="command_level" value="$(eval command_level if command_level != '' else 'attitude')"/>
+    <arg name="booleans" value="controller=$(arg controller) use_sim_time=$(arg use_sim_time)"/>
+    <arg name="positive" value="model_scale=$(arg model_scale)"/>
+  </include>
+
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
     <node pkg="aerial_phri" type="crazyflie_bridge" name="crazyflie_bridge" output="screen" required="true" clear_params="true">
