@@ -24,7 +24,8 @@ if(AERIAL_PHRI_BRIDGE)
 
   add_library(aerial_phri_bridge_node_lib STATIC
     ${CMAKE_CURRENT_SOURCE_DIR}/src/bridge/mavlink_bridge.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/src/bridge/mavlink_transport.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/bridge/mavlink_transport.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/bridge/mavlink_signing.cpp)
   target_include_directories(aerial_phri_bridge_node_lib SYSTEM PRIVATE ${AERIAL_PHRI_MAVLINK_DIR}/c)
   # The generated headers take addresses of packed members by design.
   target_compile_options(aerial_phri_bridge_node_lib PRIVATE -Wno-address-of-packed-member)
@@ -64,6 +65,11 @@ if(AERIAL_PHRI_BRIDGE)
     # Serial (through a pty) and UDP transports, no board, no ROS master.
     catkin_add_gtest(bridge_transport_test test/ros/bridge/bridge_transport_test.cpp)
     target_link_libraries(bridge_transport_test aerial_phri_bridge_node_lib util gtest_main)
+
+    # launch/mavlink_bridge.launch precedence: argument > config:= file > defaults (no master).
+    add_test(NAME bridge_launch_precedence
+      COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/bridge/bridge_launch_test.py)
+    set_tests_properties(bridge_launch_precedence PROPERTIES TIMEOUT 240)
 
     # The simulator behind MAVLink, for the closed loop through the wire (bridge_closed_loop.test).
     add_executable(board_emulator test/ros/bridge/board_emulator.cpp)

@@ -18,6 +18,7 @@
 
 #include "../nodes/log_throttle.h"
 #include "../nodes/multirotor_controller_topics.h"
+#include "mavlink_signing.h"
 
 namespace aerial_phri {
 
@@ -28,6 +29,22 @@ struct MavlinkBridgeImpl {
   mavlink_status_t rx_status{};
   mavlink_status_t tx_status{};
   std::mutex tx_mutex;
+  // Signing (mavlink_helpers.h): separate state for each direction, as the two run on different
+  // threads; the receive side's timestamp is kept at least at the clock, so a new stream more than
+  // one minute old is refused (the specification's start-up rule).
+  mavlink_signing_t tx_signing{};
+  mavlink_signing_t rx_signing{};
+  mavlink_signing_streams_t rx_streams{};
+
+  void refreshTxTimestamp() {  // tx_mutex held
+    const uint64_t now = signingTimestampNow();
+    if (now > tx_signing.timestamp) tx_signing.timestamp = now;  // monotonic: +1 per frame otherwise
+  }
+  void resetParser() {
+    rx_status.parse_state = MAVLINK_PARSE_STATE_IDLE;
+    rx_status.msg_received = MAVLINK_FRAMING_INCOMPLETE;
+    rx_buffer.len = 0;
+  }
 };
 
 namespace {
@@ -52,6 +69,29 @@ double percentile(std::vector<double> v, double p) {
 constexpr size_t kSentDepth = 256;      // published stamps remembered for answers
 constexpr size_t kLatencySamples = 200000;
 
+struct StreamId {
+  const char* name;
+  uint32_t msgid;
+};
+// The messages the bridge reads (and may ask the board for).
+constexpr StreamId kStreams[] = {{"ODOMETRY", MAVLINK_MSG_ID_ODOMETRY},
+                                 {"ATTITUDE_QUATERNION", MAVLINK_MSG_ID_ATTITUDE_QUATERNION},
+                                 {"LOCAL_POSITION_NED", MAVLINK_MSG_ID_LOCAL_POSITION_NED},
+                                 {"HIGHRES_IMU", MAVLINK_MSG_ID_HIGHRES_IMU},
+                                 {"ESC_STATUS", MAVLINK_MSG_ID_ESC_STATUS}};
+
+const char* mavResultName(uint8_t r) {
+  switch (r) {
+    case MAV_RESULT_ACCEPTED: return "MAV_RESULT_ACCEPTED";
+    case MAV_RESULT_TEMPORARILY_REJECTED: return "MAV_RESULT_TEMPORARILY_REJECTED";
+    case MAV_RESULT_DENIED: return "MAV_RESULT_DENIED";
+    case MAV_RESULT_UNSUPPORTED: return "MAV_RESULT_UNSUPPORTED";
+    case MAV_RESULT_FAILED: return "MAV_RESULT_FAILED";
+    case MAV_RESULT_IN_PROGRESS: return "MAV_RESULT_IN_PROGRESS";
+    default: return "MAV_RESULT_?";
+  }
+}
+
 }  // namespace
 
 MavlinkBridge::MavlinkBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -60,6 +100,24 @@ MavlinkBridge::MavlinkBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
   link_.reset(new bridge::LinkMonitor(link_params_));
   clock_.reset(new bridge::BoardClock(clock_params_));
   curve_.reset(new bridge::ThrustCurve(curve_params_));
+  pairer_.reset(new bridge::AttitudePositionPairer(pairing_params_));
+  if (!signing_key_file_.empty()) {
+    const std::array<uint8_t, 32> key = loadSigningKey(signing_key_file_, pfx("signing/key_file"));
+    for (mavlink_signing_t* sg : {&impl_->tx_signing, &impl_->rx_signing}) {
+      std::copy(key.begin(), key.end(), sg->secret_key);
+      sg->link_id = static_cast<uint8_t>(signing_link_id_);
+      sg->timestamp = signingTimestampNow();
+      sg->accept_unsigned_callback = nullptr;  // no message is accepted unsigned
+    }
+    if (signing_sign_outgoing_) {
+      impl_->tx_signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+      impl_->tx_status.signing = &impl_->tx_signing;
+    }
+    if (signing_require_) {
+      impl_->rx_status.signing = &impl_->rx_signing;
+      impl_->rx_status.signing_streams = &impl_->rx_streams;
+    }
+  }
   measured_ = Eigen::VectorXd::Zero(rotor_count_);
   measured_seen_.assign(rotor_count_, false);
 
@@ -79,16 +137,20 @@ MavlinkBridge::MavlinkBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
   status_pub_ = nh_.advertise<std_msgs::String>("mavlink_bridge/status", 1, true);
   if (publish_tf_) tf_.reset(new tf2_ros::TransformBroadcaster());
   if (level_ == Level::kMotor) {
-    command_sub_ = nh_.subscribe(topics::kMotorCommand, 10, &MavlinkBridge::onMotorCommand, this,
+    command_sub_ = nh_.subscribe(topics::kMotorCommand, command_queue_size_, &MavlinkBridge::onMotorCommand, this,
                                  ros::TransportHints().tcpNoDelay());
   } else {
-    command_sub_ = nh_.subscribe(topics::kAttitudeThrust, 10, &MavlinkBridge::onAttitudeCommand, this,
+    command_sub_ = nh_.subscribe(topics::kAttitudeThrust, command_queue_size_, &MavlinkBridge::onAttitudeCommand, this,
                                  ros::TransportHints().tcpNoDelay());
   }
   ROS_INFO("mavlink_bridge: %s, board %d/%d, %s level, %d rotors, link_timeout %.3f s",
            transport_->describe().c_str(), board_system_id_, board_component_id_,
            level_ == Level::kMotor ? "motor (SET_ACTUATOR_CONTROL_TARGET)" : "attitude (SET_ATTITUDE_TARGET)",
            rotor_count_, link_params_.link_timeout);
+  if (!signing_key_file_.empty())
+    ROS_INFO("mavlink_bridge: MAVLink 2 signing on (key %s, link_id %d): outgoing %s, incoming %s",
+             signing_key_file_.c_str(), signing_link_id_, signing_sign_outgoing_ ? "signed" : "unsigned",
+             signing_require_ ? "must carry a valid signature" : "not checked");
   publishStatus();
   thread_ = std::thread(&MavlinkBridge::receiveLoop, this);
 }
@@ -193,6 +255,46 @@ void MavlinkBridge::readParams() {
   if (world_frame_.empty() || world_frame_.front() == '/') fail("world_frame", "must be non-empty and not start with '/'");
   if (body_frame_.empty() || body_frame_.front() == '/') fail("body_frame", "must be non-empty and not start with '/'");
   publish_tf_ = param<bool>(pnh_, "publish_tf", true);
+
+  command_queue_size_ = param<int>(pnh_, "command_queue_size", command_queue_size_);
+  if (command_queue_size_ < 0 || command_queue_size_ > 100000)
+    fail("command_queue_size", "must be in [0, 100000] (0: unbounded)");
+  const double max_skew = param<double>(pnh_, "pairing/max_skew", 1e-3 * pairing_params_.max_skew_ms);
+  if (!std::isfinite(max_skew) || max_skew < 0.001 || max_skew > 1.0) fail("pairing/max_skew", "must be in [0.001, 1] s");
+  pairing_params_.max_skew_ms = static_cast<uint32_t>(std::lround(max_skew * 1e3));
+
+  signing_key_file_ = param<std::string>(pnh_, "signing/key_file", "");
+  signing_require_ = param<bool>(pnh_, "signing/require_incoming", true);
+  signing_sign_outgoing_ = param<bool>(pnh_, "signing/sign_outgoing", true);
+  signing_link_id_ = param<int>(pnh_, "signing/link_id", 0);
+  if (signing_link_id_ < 0 || signing_link_id_ > 255) fail("signing/link_id", "must be in [0, 255]");
+
+  streams_request_ = param<bool>(pnh_, "streams/request", true);
+  streams_ack_timeout_ = param<double>(pnh_, "streams/ack_timeout", streams_ack_timeout_);
+  if (!std::isfinite(streams_ack_timeout_) || streams_ack_timeout_ <= 0.0 || streams_ack_timeout_ > 10.0)
+    fail("streams/ack_timeout", "must be in (0, 10] s");
+  streams_retries_ = param<int>(pnh_, "streams/retries", streams_retries_);
+  if (streams_retries_ < 1 || streams_retries_ > 10) fail("streams/retries", "must be in [1, 10]");
+  std::map<std::string, double> rates;
+  if (!pnh_.getParam("streams/rates", rates)) {
+    if (pnh_.hasParam("streams/rates")) fail("streams/rates", "must be a map of message name to rate (Hz)");
+    rates = {{"ODOMETRY", 250.0}, {"HIGHRES_IMU", 250.0}, {"ESC_STATUS", 50.0}};
+  }
+  streams_.clear();
+  for (const auto& kv : rates) {
+    const StreamId* id = nullptr;
+    for (const StreamId& k : kStreams)
+      if (kv.first == k.name) id = &k;
+    if (!id) fail("streams/rates/" + kv.first, "is not a message the bridge reads (ODOMETRY, ATTITUDE_QUATERNION, "
+                                               "LOCAL_POSITION_NED, HIGHRES_IMU, ESC_STATUS)");
+    if (!std::isfinite(kv.second) || kv.second < 0.0 || kv.second > 10000.0)
+      fail("streams/rates/" + kv.first, "= " + std::to_string(kv.second) + " must be in [0, 10000] Hz (0: stop it)");
+    StreamRequest r;
+    r.name = kv.first;
+    r.msgid = id->msgid;
+    r.rate_hz = kv.second;
+    streams_.push_back(r);
+  }
 }
 
 // --- receive side ---------------------------------------------------------------------------
@@ -206,6 +308,10 @@ void MavlinkBridge::receiveLoop() {
     if (n < 0) {
       AERIAL_PHRI_ERROR_THROTTLE(1.0, "mavlink_bridge: %s read error", transport_->describe().c_str());
     }
+    if (n > 0 && impl_->rx_status.signing) {
+      const uint64_t now = signingTimestampNow();
+      if (now > impl_->rx_signing.timestamp) impl_->rx_signing.timestamp = now;
+    }
     for (long i = 0; i < n; ++i) {
       mavlink_message_t msg;
       mavlink_status_t st;
@@ -215,7 +321,9 @@ void MavlinkBridge::receiveLoop() {
       const uint8_t r = mavlink_frame_char_buffer(&p.rx_buffer, &p.rx_status, c, &msg, &st);
       if (r == MAVLINK_FRAMING_OK) {
         handleFrame(wall, &msg);
-      } else if (r == MAVLINK_FRAMING_BAD_CRC || r == MAVLINK_FRAMING_BAD_SIGNATURE) {
+      } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
+        handleBadSignature(&msg);  // the parser is idle again (the frame ended)
+      } else if (r == MAVLINK_FRAMING_BAD_CRC) {
         // As mavlink_parse_char: drop the frame and resynchronise (a new frame may start here).
         ++rx_bad_crc_;
         p.rx_status.msg_received = MAVLINK_FRAMING_INCOMPLETE;
@@ -231,7 +339,12 @@ void MavlinkBridge::receiveLoop() {
       const uint16_t errors_now = r == MAVLINK_FRAMING_OK ? st.packet_rx_drop_count : p.rx_status.parse_error;
       if (errors_now > errors_before) rx_parse_errors_ += errors_now - errors_before;
     }
+    if (n > 0 && transport_->datagrams() && impl_->rx_status.parse_state != MAVLINK_PARSE_STATE_IDLE) {
+      ++rx_truncated_;  // the datagram ended inside a frame: a datagram is a unit, restart
+      impl_->resetParser();
+    }
     updateLink(wall);
+    requestStreams(wall);
     if (wall >= next_heartbeat) {
       sendHeartbeat();
       next_heartbeat = wall + 1.0;
@@ -318,39 +431,51 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
       for (int i = 0; i < 6; ++i)
         if (!std::isfinite(v[i])) return reject("LOCAL_POSITION_NED field " + std::to_string(i) + " is not finite");
       ++rx_ok_;
-      std::lock_guard<std::mutex> lock(mutex_);
-      link_->onBoardMessage(wall);
-      local_position_ = p;
-      have_local_position_ = true;
-      local_position_wall_ = wall;
+      bridge::AttitudePositionPairer::Pair pair;
+      bool complete;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        link_->onBoardMessage(wall);
+        // Paired with ATTITUDE_QUATERNION by board time (attitude_position_pairer.h), whatever
+        // the order of arrival. ODOMETRY, when the board streams it, is the state instead.
+        const uint64_t dropped = pairer_->skewDropped();
+        complete = pairer_->addPosition(m.time_boot_ms, p, &pair);
+        rx_pair_dropped_ += pairer_->skewDropped() - dropped;
+        if (odometry_msg_wall_ >= 0.0 && wall - odometry_msg_wall_ <= link_params_.link_timeout) complete = false;
+      }
+      if (complete) publishPair(pair, wall);
       return;
     }
     case MAVLINK_MSG_ID_ATTITUDE_QUATERNION: {
       mavlink_attitude_quaternion_t m;
       mavlink_msg_attitude_quaternion_decode(&msg, &m);
       bridge::AttitudeNed a{{{m.q1, m.q2, m.q3, m.q4}}, m.rollspeed, m.pitchspeed, m.yawspeed};
-      bridge::LocalPositionNed p;
-      bool use;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        p = local_position_;
-        // ODOMETRY, when the board streams it, is the state; the pair is the fallback.
-        use = have_local_position_ && wall - local_position_wall_ <= link_params_.link_timeout &&
-              !(odometry_msg_wall_ >= 0.0 && wall - odometry_msg_wall_ <= link_params_.link_timeout);
-      }
-      bridge::VehicleStateEnu s;
-      if (!bridge::decodeAttitudePosition(a, p, board_limits_, &s, &why)) return reject(why);
+      bridge::VehicleStateEnu s;  // checks the attitude's fields (the position is checked when paired)
+      if (!bridge::decodeAttitudePosition(a, bridge::LocalPositionNed(), board_limits_, &s, &why)) return reject(why);
       ++rx_ok_;
+      bridge::AttitudePositionPairer::Pair pair;
+      bool complete = false;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         link_->onBoardMessage(wall);
-        if (!use) {  // keep the attitude for the imu topic
-          q_W_B_ = s.q_W_B;
+        if (odometry_msg_wall_ >= 0.0 && wall - odometry_msg_wall_ <= link_params_.link_timeout) {
+          q_W_B_ = s.q_W_B;  // ODOMETRY is the state: keep the attitude for the imu topic
           have_attitude_ = true;
           attitude_wall_ = wall;
+        } else {
+          const uint64_t dropped = pairer_->skewDropped();
+          complete = pairer_->addAttitude(m.time_boot_ms, a, &pair);
+          rx_pair_dropped_ += pairer_->skewDropped() - dropped;
         }
       }
-      if (use) publishState(s, uint64_t(m.time_boot_ms) * 1000u, wall);
+      if (complete) publishPair(pair, wall);
+      return;
+    }
+    case MAVLINK_MSG_ID_COMMAND_ACK: {
+      mavlink_command_ack_t m;
+      mavlink_msg_command_ack_decode(&msg, &m);
+      ++rx_ok_;
+      onCommandAck(m.command, m.result);
       return;
     }
     case MAVLINK_MSG_ID_HIGHRES_IMU: {
@@ -361,7 +486,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
         return reject(why);
       ++rx_ok_;
       sensor_msgs::ImuPtr out(new sensor_msgs::Imu);
-      out->header.stamp = boardStamp(m.time_usec);
+      if (!boardStamp(m.time_usec, "HIGHRES_IMU.time_usec", &out->header.stamp)) return;
       out->header.frame_id = body_frame_;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -374,7 +499,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
         } else {
           out->orientation_covariance[0] = -1.0;  // REP 145: no orientation estimate
         }
-        sent_.push_back({out->header.stamp, m.time_usec, wall});
+        sent_.push_back({out->header.stamp, m.time_usec, wall, false, false});
         if (sent_.size() > kSentDepth) sent_.pop_front();
       }
       out->angular_velocity.x = imu.gyro_B.x();
@@ -409,7 +534,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
           }
           if (updated > 0 && std::all_of(measured_seen_.begin(), measured_seen_.end(), [](bool b) { return b; })) {
             out.reset(new aerial_phri::RotorSpeeds);
-            out->header.stamp = boardStampLocked(m.time_usec);
+            if (!boardStampLocked(m.time_usec, "ESC_STATUS.time_usec", &out->header.stamp)) return;
             out->header.frame_id = body_frame_;
             out->angular_velocities.assign(measured_.data(), measured_.data() + measured_.size());
           }
@@ -428,9 +553,20 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
   }
 }
 
+void MavlinkBridge::publishPair(const bridge::AttitudePositionPairer::Pair& pair, double wall) {
+  bridge::VehicleStateEnu s;
+  std::string why;
+  if (!bridge::decodeAttitudePosition(pair.attitude, pair.position, board_limits_, &s, &why)) {
+    ++rx_rejected_;
+    AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: board message rejected: %s", why.c_str());
+    return;
+  }
+  publishState(s, uint64_t(pair.attitude_ms) * 1000u, wall);  // the attitude's sample time
+}
+
 void MavlinkBridge::publishState(const bridge::VehicleStateEnu& s, uint64_t board_time_usec, double wall) {
   nav_msgs::OdometryPtr odom(new nav_msgs::Odometry);
-  odom->header.stamp = boardStamp(board_time_usec);
+  if (!boardStamp(board_time_usec, "state board time (ODOMETRY.time_usec or time_boot_ms)", &odom->header.stamp)) return;
   odom->header.frame_id = world_frame_;
   odom->child_frame_id = body_frame_;
   odom->pose.pose.position.x = s.p_W.x();
@@ -451,7 +587,7 @@ void MavlinkBridge::publishState(const bridge::VehicleStateEnu& s, uint64_t boar
     q_W_B_ = s.q_W_B;
     have_attitude_ = true;
     attitude_wall_ = wall;
-    sent_.push_back({odom->header.stamp, board_time_usec, wall});
+    sent_.push_back({odom->header.stamp, board_time_usec, wall, true, false});
     if (sent_.size() > kSentDepth) sent_.pop_front();
   }
   odom_pub_.publish(odom);
@@ -467,24 +603,39 @@ void MavlinkBridge::publishState(const bridge::VehicleStateEnu& s, uint64_t boar
   }
 }
 
-ros::Time MavlinkBridge::boardStamp(uint64_t board_usec) {
+bool MavlinkBridge::boardStamp(uint64_t board_usec, const char* field, ros::Time* stamp) {
   std::lock_guard<std::mutex> lock(mutex_);
-  return boardStampLocked(board_usec);
+  return boardStampLocked(board_usec, field, stamp);
 }
 
-ros::Time MavlinkBridge::boardStampLocked(uint64_t board_usec) {
+bool MavlinkBridge::boardStampLocked(uint64_t board_usec, const char* field, ros::Time* stamp) {
   const ros::Time now = ros::Time::now();
+  // ros::Time holds uint32 seconds: 4294967295 s = 4.29e15 us.
+  constexpr uint64_t kMaxRosTimeUsec = 4294967295ull * 1000000ull;
+  const uint64_t limit = stamps_ == Stamps::kBoard ? kMaxRosTimeUsec : bridge::BoardClock::kMaxBoardUsec;
+  if (stamps_ != Stamps::kArrival && board_usec > limit) {
+    ++rx_rejected_;
+    AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: board message rejected: %s = %llu us exceeds %llu us "
+                              "(not a boot or UNIX time; ~stamps %s)", field,
+                              static_cast<unsigned long long>(board_usec), static_cast<unsigned long long>(limit),
+                              stamps_ == Stamps::kBoard ? "board" : "synced");
+    return false;
+  }
   switch (stamps_) {
-    case Stamps::kBoard: {
-      ros::Time t;
-      t.fromNSec(board_usec * 1000u);
-      return t;
-    }
-    case Stamps::kArrival: return now;
+    case Stamps::kBoard:
+      stamp->fromNSec(board_usec * 1000u);
+      return true;
+    case Stamps::kArrival:
+      *stamp = now;
+      return true;
     case Stamps::kSynced: break;
   }
-  const double t = clock_->toHost(board_usec, now.toSec());
-  return t > 0.0 ? ros::Time(t) : ros::Time(0, 1);
+  int64_t host_ns = 0;
+  if (!clock_->toHostNs(board_usec, static_cast<int64_t>(now.toNSec()), &host_ns)) return false;  // checked above
+  // Integer nanoseconds: never ahead of `now` (board_clock.h). A stamp before 1970 + 1 ns is 1 ns.
+  if (host_ns > 0) stamp->fromNSec(static_cast<uint64_t>(host_ns));
+  else *stamp = ros::Time(0, 1);
+  return true;
 }
 
 // --- command side ---------------------------------------------------------------------------
@@ -509,6 +660,17 @@ bool MavlinkBridge::admitCommand(const std::string& publisher, const ros::Time& 
       if (wall - it->wall_received > command_max_age_) break;
       *board_time_usec = it->board_time_usec;
       *wall_received = it->wall_received;
+      // States published before this one and after the last answered one that no command
+      // answered: a controller that skipped them, or commands lost on the way (status
+      // states_unanswered; cmd_lost counts the losses that header.seq reveals).
+      if (stamp > last_answered_) {
+        for (auto older = it; older != sent_.rend(); ++older) {
+          if (older->stamp <= last_answered_ || older->answered) break;
+          if (older->state && older->stamp < stamp) ++states_unanswered_;
+          older->answered = true;
+        }
+        last_answered_ = stamp;
+      }
       return true;
     }
   }
@@ -518,8 +680,25 @@ bool MavlinkBridge::admitCommand(const std::string& publisher, const ros::Time& 
   return false;
 }
 
+void MavlinkBridge::noteCommandSeq(const std::string& publisher, uint32_t seq) {
+  ++cmd_received_;
+  if (seq == 0) return;  // intra-process (nodelet) or not set: no sequence to check
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = command_seq_.find(publisher);
+  if (it != command_seq_.end() && seq > it->second + 1) {
+    const uint32_t lost = seq - it->second - 1;
+    cmd_lost_ += lost;
+    AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: %u command(s) from %s lost before the bridge saw them "
+                              "(header.seq %u after %u; the subscriber queue ~command_queue_size %d "
+                              "overflowed or the link dropped them); status cmd_lost", lost,
+                              publisher.c_str(), seq, it->second, command_queue_size_);
+  }
+  command_seq_[publisher] = seq;
+}
+
 void MavlinkBridge::onMotorCommand(const ros::MessageEvent<const aerial_phri::RotorSpeeds>& event) {
   const aerial_phri::RotorSpeeds& cmd = *event.getConstMessage();
+  noteCommandSeq(event.getPublisherName(), cmd.header.seq);
   const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(cmd.angular_velocities.data(),
                                                                  cmd.angular_velocities.size());
   std::array<float, 8> controls;
@@ -535,6 +714,7 @@ void MavlinkBridge::onMotorCommand(const ros::MessageEvent<const aerial_phri::Ro
   mavlink_message_t msg;
   {
     std::lock_guard<std::mutex> lock(impl_->tx_mutex);
+    impl_->refreshTxTimestamp();
     mavlink_msg_set_actuator_control_target_pack_status(
         system_id_, component_id_, &impl_->tx_status, &msg, board_time, actuator_group_,
         board_system_id_, board_component_id_ == 0 ? 1 : board_component_id_, controls.data());
@@ -548,6 +728,7 @@ void MavlinkBridge::onMotorCommand(const ros::MessageEvent<const aerial_phri::Ro
 
 void MavlinkBridge::onAttitudeCommand(const ros::MessageEvent<const aerial_phri::AttitudeThrust>& event) {
   const aerial_phri::AttitudeThrust& cmd = *event.getConstMessage();
+  noteCommandSeq(event.getPublisherName(), cmd.header.seq);
   const Eigen::Quaterniond q(cmd.orientation.w, cmd.orientation.x, cmd.orientation.y, cmd.orientation.z);
   const Eigen::Vector3d rate(cmd.body_rate.x, cmd.body_rate.y, cmd.body_rate.z);
   const Eigen::Vector3d force(cmd.thrust.x, cmd.thrust.y, cmd.thrust.z);
@@ -566,6 +747,7 @@ void MavlinkBridge::onAttitudeCommand(const ros::MessageEvent<const aerial_phri:
   mavlink_message_t msg;
   {
     std::lock_guard<std::mutex> lock(impl_->tx_mutex);
+    impl_->refreshTxTimestamp();
     mavlink_msg_set_attitude_target_pack_status(
         system_id_, component_id_, &impl_->tx_status, &msg, static_cast<uint32_t>(board_time / 1000u),
         board_system_id_, board_component_id_ == 0 ? 1 : board_component_id_, type_mask, t.q.data(),
@@ -582,6 +764,7 @@ void MavlinkBridge::sendHeartbeat() {
   mavlink_message_t msg;
   {
     std::lock_guard<std::mutex> lock(impl_->tx_mutex);
+    impl_->refreshTxTimestamp();
     mavlink_msg_heartbeat_pack_status(system_id_, component_id_, &impl_->tx_status, &msg,
                                       MAV_TYPE_ONBOARD_CONTROLLER, MAV_AUTOPILOT_INVALID, 0, 0,
                                       MAV_STATE_ACTIVE);
@@ -599,6 +782,104 @@ bool MavlinkBridge::sendMessage(const void* raw) {
   return true;
 }
 
+void MavlinkBridge::handleBadSignature(const void* raw) {
+  const mavlink_message_t& msg = *static_cast<const mavlink_message_t*>(raw);
+  const char* what;
+  if (!(msg.incompat_flags & MAVLINK_IFLAG_SIGNED)) {
+    ++rx_unsigned_;
+    what = "unsigned";
+  } else {
+    switch (impl_->rx_signing.last_status) {
+      case MAVLINK_SIGNING_STATUS_REPLAY:
+        ++rx_replayed_;
+        what = "replayed (timestamp not newer than the last of its sysid/compid/link_id stream)";
+        break;
+      case MAVLINK_SIGNING_STATUS_OLD_TIMESTAMP:
+        ++rx_replayed_;
+        what = "too old (a new stream's timestamp more than 1 min behind ours)";
+        break;
+      case MAVLINK_SIGNING_STATUS_TOO_MANY_STREAMS:
+        ++rx_forged_;
+        what = "from too many signing streams (16)";
+        break;
+      default:
+        ++rx_forged_;
+        what = "forged (signature does not match the key)";
+        break;
+    }
+  }
+  AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: signing: dropped a %s frame (message %u from %u/%u); "
+                            "~signing/require_incoming is on; status rx_unsigned %llu rx_forged %llu "
+                            "rx_replayed %llu", what, msg.msgid, msg.sysid, msg.compid,
+                            static_cast<unsigned long long>(rx_unsigned_.load()),
+                            static_cast<unsigned long long>(rx_forged_.load()),
+                            static_cast<unsigned long long>(rx_replayed_.load()));
+}
+
+void MavlinkBridge::requestStreams(double wall) {
+  if (!streams_request_ || streams_.empty()) return;
+  bool healthy;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    healthy = link_->state() == bridge::LinkState::kHealthy;
+  }
+  if (!healthy) {  // ask again when the link is back (a rebooted board forgets the intervals)
+    for (StreamRequest& r : streams_) r = StreamRequest{r.name, r.msgid, r.rate_hz};
+    return;
+  }
+  for (StreamRequest& r : streams_) {  // one request in flight at a time: COMMAND_ACK names no message
+    if (r.done) continue;
+    if (r.sent_wall >= 0.0 && wall - r.sent_wall < streams_ack_timeout_) return;  // waiting
+    if (r.tries >= streams_retries_) {
+      r.done = true;
+      ++streams_unanswered_;
+      ROS_WARN("mavlink_bridge: no COMMAND_ACK for SET_MESSAGE_INTERVAL %s (%d tries, ~streams/ack_timeout "
+               "%.2f s): the board may ignore it; check that it streams %s, or set ~streams/request false",
+               r.name.c_str(), r.tries, streams_ack_timeout_, r.name.c_str());
+      continue;
+    }
+    mavlink_message_t msg;
+    // MAV_CMD_SET_MESSAGE_INTERVAL: param1 message id, param2 interval us (-1: stop the stream).
+    const float interval_us = r.rate_hz > 0.0 ? static_cast<float>(1e6 / r.rate_hz) : -1.0f;
+    {
+      std::lock_guard<std::mutex> lock(impl_->tx_mutex);
+      impl_->refreshTxTimestamp();
+      mavlink_msg_command_long_pack_status(system_id_, component_id_, &impl_->tx_status, &msg, board_system_id_,
+                                           board_component_id_ == 0 ? 1 : board_component_id_,
+                                           MAV_CMD_SET_MESSAGE_INTERVAL, static_cast<uint8_t>(r.tries),
+                                           static_cast<float>(r.msgid), interval_us, 0, 0, 0, 0, 0);
+    }
+    sendMessage(&msg);
+    ++r.tries;
+    r.sent_wall = wall;
+    return;
+  }
+}
+
+void MavlinkBridge::onCommandAck(uint16_t command, uint8_t result) {
+  if (command != MAV_CMD_SET_MESSAGE_INTERVAL) return;
+  for (StreamRequest& r : streams_) {  // the one in flight (receive thread, as requestStreams)
+    if (r.done || r.sent_wall < 0.0) continue;
+    if (result == MAV_RESULT_IN_PROGRESS) return;
+    if (result == MAV_RESULT_TEMPORARILY_REJECTED) {
+      r.sent_wall = -1.0;  // ask again (counts a try)
+      return;
+    }
+    r.done = true;
+    if (result == MAV_RESULT_ACCEPTED) {
+      ++streams_accepted_;
+      ROS_INFO("mavlink_bridge: board streams %s at %.1f Hz (SET_MESSAGE_INTERVAL accepted)", r.name.c_str(), r.rate_hz);
+    } else {
+      ++streams_refused_;
+      ROS_WARN("mavlink_bridge: board refused SET_MESSAGE_INTERVAL %s at %.1f Hz (COMMAND_ACK %s = %u): it "
+               "keeps its own rate; configure the stream on the board (PX4: mavlink stream -s %s -r %.0f) "
+               "or set ~streams/request false", r.name.c_str(), r.rate_hz, mavResultName(result), result,
+               r.name.c_str(), r.rate_hz);
+    }
+    return;
+  }
+}
+
 std::string MavlinkBridge::statusText() {
   std::ostringstream s;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -609,7 +890,13 @@ std::string MavlinkBridge::statusText() {
     << " tx_commands=" << tx_commands_ << " tx_blocked=" << tx_blocked_
     << " tx_rejected=" << tx_rejected_ << " tx_stale=" << tx_stale_ << " tx_foreign=" << tx_foreign_
     << " tx_heartbeats=" << tx_heartbeats_ << " tx_errors=" << tx_errors_
-    << " clock_resyncs=" << clock_->resyncs();
+    << " clock_resyncs=" << clock_->resyncs() << " rx_truncated=" << rx_truncated_
+    << " rx_unsigned=" << rx_unsigned_ << " rx_forged=" << rx_forged_ << " rx_replayed=" << rx_replayed_
+    << " rx_pair_dropped=" << rx_pair_dropped_ << " rx_pair_superseded=" << pairer_->superseded()
+    << " cmd_received=" << cmd_received_ << " cmd_lost=" << cmd_lost_
+    << " states_unanswered=" << states_unanswered_ << " signing=" << (signing_key_file_.empty() ? 0 : 1)
+    << " streams_accepted=" << streams_accepted_ << " streams_refused=" << streams_refused_
+    << " streams_unanswered=" << streams_unanswered_;
   char lat[96];
   std::snprintf(lat, sizeof(lat), " latency_samples=%zu latency_p50_us=%.1f latency_p99_us=%.1f",
                 latency_s_.size(), 1e6 * percentile(latency_s_, 0.5), 1e6 * percentile(latency_s_, 0.99));

@@ -83,6 +83,8 @@ class UdpTransport : public MavlinkTransport {
     return n == static_cast<ssize_t>(len);
   }
 
+  bool datagrams() const override { return true; }
+
   std::string describe() const override {
     return "udp " + e_.bind_address + ":" + std::to_string(e_.bind_port) + " -> " +
            e_.remote_address + ":" + std::to_string(e_.remote_port);

@@ -21,6 +21,9 @@ class MavlinkTransport {
   /// Sends one whole frame; false if it could not (no peer yet, device error).
   virtual bool write(const uint8_t* buf, size_t len) = 0;
   virtual std::string describe() const = 0;
+  /// True if each read() returns one whole datagram (UDP): a frame never spans two reads, so the
+  /// parser restarts at each (junk in one datagram cannot swallow the next). Serial: a byte stream.
+  virtual bool datagrams() const { return false; }
 };
 
 struct UdpEndpoints {

@@ -63,6 +63,36 @@ TEST(BridgeCodec, WorldFrameVelocityIsRotatedIntoTheBody) {
   EXPECT_NEAR(s.p_W.z(), 1.0, 1e-6);
 }
 
+TEST(BridgeCodec, LocalFrdVelocityIsTurnedByTheHeading) {
+  // Given ODOMETRY with child_frame_id MAV_FRAME_LOCAL_FRD (20: forward = the vehicle's front in
+  // the horizontal plane, right, down) and a board attitude with yaw 1.2 rad, roll 0.3, pitch -0.2
+  // (NED, Z-Y-X), when decoded, then the velocity seen in the world is the heading frame's
+  // velocity turned by the yaw about down: forward 1 m/s, right 0.5, down -0.2 in that frame is
+  // north cos(psi) - 0.5 sin(psi), east sin(psi) + 0.5 cos(psi), up 0.2 (read as NED, the old
+  // reading, it would be north 1, east 0.5: 1.2 rad off).
+  const double psi = 1.2, theta = -0.2, phi = 0.3;
+  const Eigen::Quaterniond q_NED_FRD = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX());
+  OdometryNed o;
+  o.frame_id = kMavFrameLocalNed;
+  o.child_frame_id = kMavFrameLocalFrd;
+  o.q = wxyz(q_NED_FRD);
+  o.vx = 1.0f, o.vy = 0.5f, o.vz = -0.2f;
+  VehicleStateEnu s;
+  std::string why;
+  ASSERT_TRUE(decodeOdometry(o, BoardLimits(), &s, &why)) << why;
+  const Eigen::Vector3d v_W = s.q_W_B * s.v_B;  // ENU
+  const double north = std::cos(psi) - 0.5 * std::sin(psi), east = std::sin(psi) + 0.5 * std::cos(psi);
+  EXPECT_NEAR(v_W.x(), east, 1e-6);
+  EXPECT_NEAR(v_W.y(), north, 1e-6);
+  EXPECT_NEAR(v_W.z(), 0.2, 1e-6);
+  // Nose straight up (pitch +90 deg): no heading, the velocity is refused naming the frame.
+  o.q = wxyz(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY())));
+  EXPECT_FALSE(decodeOdometry(o, BoardLimits(), &s, &why));
+  EXPECT_NE(why.find("MAV_FRAME_LOCAL_FRD"), std::string::npos) << why;
+}
+
 TEST(BridgeCodec, BadOdometryIsRejectedNamingTheField) {
   VehicleStateEnu s;
   s.p_W = Eigen::Vector3d(9, 9, 9);

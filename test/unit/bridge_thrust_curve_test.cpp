@@ -1,7 +1,9 @@
 // Thrust curve (PX4 THR_MDL_FAC model): end points, both limits of k, inverse, monotone.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "aerial_phri/bridge/thrust_curve.h"
 
@@ -35,6 +37,32 @@ TEST(BridgeThrustCurve, InverseAndMonotoneForIntermediateFactor) {
   EXPECT_NEAR(c.normalisedFromForce(40.0), 1.0, 1e-12);
   EXPECT_NEAR(c.normalisedFromForce(-40.0), -1.0, 1e-12);
   EXPECT_NEAR(c.normalisedFromForce(-20.0), -c.normalisedFromThrustFraction(0.5), 1e-12);
+}
+
+TEST(BridgeThrustCurve, InverseKeepsItsDigitsAtSmallThrust) {
+  // Given the curve f(u) = (1 - k) u + k u^2 at small thrust fractions, where the textbook root
+  // (-(1 - k) + sqrt((1 - k)^2 + 4 k f)) / (2 k) subtracts two nearly equal numbers,
+  // when inverted, then f(u(f)) = f to rounding (relative 1e-14) for every f down to 1e-15 and k
+  // down to 1e-12 (the old form: relative errors up to ~1e-1 at f = 1e-15, printed beside).
+  for (double k : {1e-12, 1e-6, 0.3, 0.5, 1.0 - 1e-9}) {
+    ThrustCurve c({754.0, k, 0.0});
+    double worst = 0.0, worst_old = 0.0;
+    for (double f = 1e-15; f <= 1.0; f *= 3.7) {
+      const double u = c.normalisedFromThrustFraction(f);
+      const double f_back = (1.0 - k) * u + k * u * u;  // in double, without the clamp
+      worst = std::max(worst, std::abs(f_back - f) / f);
+      const double b = 1.0 - k, u_old = (-b + std::sqrt(b * b + 4.0 * k * f)) / (2.0 * k);
+      worst_old = std::max(worst_old, std::abs((1.0 - k) * u_old + k * u_old * u_old - f) / f);
+    }
+    std::printf("k = %g: worst relative error of f(u(f)) %.2e (old form %.2e), bound 1e-14\n", k, worst,
+                worst_old);
+    EXPECT_LT(worst, 1e-14) << "k = " << k;
+  }
+  // Series at f -> 0: u = f / b - k f^2 / b^3 + ..., b = 1 - k.
+  ThrustCurve c({754.0, 0.5, 0.0});
+  EXPECT_NEAR(c.normalisedFromThrustFraction(1e-12) / 2e-12, 1.0 - 0.5 * 1e-12 * 4.0, 1e-15);
+  // k = 1, f = 0: u = 0 (no 0/0).
+  EXPECT_EQ(ThrustCurve({754.0, 1.0, 0.0}).normalisedFromThrustFraction(0.0), 0.0);
 }
 
 TEST(BridgeThrustCurve, ValidateNamesTheParameter) {

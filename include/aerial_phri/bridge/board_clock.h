@@ -11,7 +11,12 @@
  * start-up latency jitter, once it has seen a fast message), except that it is re-synchronised (a
  * jump, counted) when a message disagrees with it by more than `resync_threshold` (a board reboot,
  * drift of the two clocks).
- * Times in seconds (double); board time in microseconds.
+ *
+ * The arithmetic is in integer nanoseconds, so "never ahead" holds exactly: in double seconds a
+ * board time of 2^63 us (9.2e12 s, ulp 2 ms) rounded stamps up to 1.4 ms past the host clock.
+ * Board times above kMaxBoardUsec (285 years: boot time or UNIX time, both far below) are refused
+ * (toHostNs returns false): no board sends them, and they would overflow the nanosecond range.
+ * Board time in microseconds; host time in nanoseconds (int64, as ros::Time::toNSec).
  */
 #include <cstdint>
 #include <string>
@@ -26,18 +31,25 @@ struct BoardClockParams {
 
 class BoardClock {
  public:
-  explicit BoardClock(const BoardClockParams& params) : p_(params) {}
+  /// Largest board time accepted, us (9e15 us = 285 years; x 1000 stays inside int64 ns).
+  static constexpr uint64_t kMaxBoardUsec = 9000000000000000ull;
 
-  /// Host time (s) for a board time (us) received at host time host_now (s).
-  double toHost(uint64_t board_usec, double host_now);
+  explicit BoardClock(const BoardClockParams& params);
+
+  /// Host time (ns, never above host_now_ns) for a board time (us) received at host time
+  /// host_now_ns (ns, >= 0). False (and *host_ns untouched, the clock unchanged) for a board time
+  /// above kMaxBoardUsec or a negative host time.
+  bool toHostNs(uint64_t board_usec, int64_t host_now_ns, int64_t* host_ns);
 
   uint64_t resyncs() const { return resyncs_; }
-  double offset() const { return offset_; }
+  /// Current offset host - board, s.
+  double offset() const { return 1e-9 * static_cast<double>(offset_ns_); }
   bool synced() const { return count_ > 0; }
 
  private:
   BoardClockParams p_;
-  double offset_ = 0.0;
+  int64_t resync_threshold_ns_ = 0;
+  int64_t offset_ns_ = 0;
   int64_t count_ = 0;
   uint64_t resyncs_ = 0;
 };

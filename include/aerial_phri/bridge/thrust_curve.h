@@ -8,7 +8,8 @@
  * With rotor thrust T = kf Omega^2 the speed fraction is s = Omega / Omega_max = sqrt(f(u)), so
  *   k = 1: Omega proportional to u (an ESC that regulates speed, or a well-fitted mixer);
  *   k = 0: thrust proportional to u (PX4's default THR_MDL_FAC = 0).
- * Inverse: u = (-(1 - k) + sqrt((1 - k)^2 + 4 k f)) / (2 k) for k > 0, u = f for k = 0.
+ * Inverse: u = 2 f / ((1 - k) + sqrt((1 - k)^2 + 4 k f)) (the root (-(1 - k) + sqrt(...)) / (2 k)
+ * rationalised: no cancellation at small f, and valid at k = 0, where it is u = f).
  * Configure k equal to the board's THR_MDL_FAC and omega_max to the rotor speed at u = 1 (measure
  * it: full throttle on a test stand, ESC telemetry). max_thrust (N) is the thrust that u = 1 gives
  * for one body axis at the attitude level (a quadrotor: n kf Omega_max^2).

@@ -118,8 +118,23 @@ bool decodeOdometry(const OdometryNed& in, const BoardLimits& limits, VehicleSta
   s.q_W_B = attitudeToEnuFlu(q_NED_FRD);
   if (in.child_frame_id == kMavFrameBodyFrd) {
     s.v_B = frdToFlu(v);
-  } else {  // world-frame velocity: into the body, v_B = R_W_B^T v_W
+  } else if (in.child_frame_id == kMavFrameLocalNed) {  // world velocity: v_B = R_W_B^T v_W
     s.v_B = s.q_W_B.conjugate() * nedToEnu(v);
+  } else {
+    // MAV_FRAME_LOCAL_FRD (common.xml): x forward "aligned to the front of the vehicle in the
+    // horizontal plane", y right, z down: NED turned by the heading psi about down,
+    // v_NED = Rz(psi) v_FRD. Read as NED it would come out rotated by the yaw.
+    const Eigen::Matrix3d R = q_NED_FRD.toRotationMatrix();
+    const double cos_psi_h = R(0, 0), sin_psi_h = R(1, 0);  // body x projected on the horizontal
+    const double h = std::hypot(cos_psi_h, sin_psi_h);
+    if (h < 1e-3) {
+      *why = "ODOMETRY.child_frame_id = 20 (MAV_FRAME_LOCAL_FRD) velocity cannot be used: the heading "
+             "is undefined with body x vertical" + fmt(" (horizontal part %g)", h);
+      return false;
+    }
+    const double c = cos_psi_h / h, sn = sin_psi_h / h;
+    const Eigen::Vector3d v_NED(c * v.x() - sn * v.y(), sn * v.x() + c * v.y(), v.z());
+    s.v_B = s.q_W_B.conjugate() * nedToEnu(v_NED);
   }
   s.omega_B = frdToFlu(w_FRD);
   *out = s;

@@ -26,9 +26,14 @@ double ThrustCurve::thrustFraction(double u) const {
 double ThrustCurve::normalisedFromThrustFraction(double f) const {
   f = std::clamp(f, 0.0, 1.0);
   const double k = p_.model_factor;
-  if (k < 1e-9) return f;
+  if (k == 0.0) return f;
+  // Root of k u^2 + b u - f = 0 in the form without cancellation: (-b + sqrt(b^2 + 4kf)) / (2k)
+  // subtracts two nearly equal numbers when 4kf << b^2 (small thrust) and loses digits; multiplying
+  // by its conjugate gives the same root as 2f / (b + sqrt(b^2 + 4kf)), a sum of positives.
   const double b = 1.0 - k;
-  return std::clamp((-b + std::sqrt(b * b + 4.0 * k * f)) / (2.0 * k), 0.0, 1.0);
+  const double den = b + std::sqrt(b * b + 4.0 * k * f);
+  if (den <= 0.0) return 0.0;  // k = 1 and f = 0
+  return std::clamp(2.0 * f / den, 0.0, 1.0);
 }
 
 double ThrustCurve::normalisedFromOmega(double omega) const {
