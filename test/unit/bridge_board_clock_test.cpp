@@ -48,7 +48,7 @@ TEST(BridgeBoardClock, NeverAheadOfTheHostClockAtAnyBoardTime) {
   // ever ahead of the host clock at its arrival (the issue: 2^63 us gave stamps 1.4 ms ahead in
   // double seconds), and one board sample keeps one stamp.
   std::mt19937_64 rng(5);
-  const uint64_t bases[] = {0ull, 1ull << 40, 1767000000000000ull /* UNIX us */, (1ull << 53) + 1,
+  const uint64_t bases[] = {0ull, 1ull << 40, 1767000000000000ull /* UNIX us */, (1ull << 52) + 1,
                             BoardClock::kMaxBoardUsec - 10000000ull};
   int64_t worst_ahead = INT64_MIN;
   for (uint64_t base : bases) {

@@ -11,6 +11,11 @@ Two bridges: /mot (motor level, 6 rotors, motor_map [2, 0, 1, 3, 5, 4]) and /att
   4. Board silence stops it after ~link_timeout (0.5 s); odometry stops; link recovers.
   5. Wrong system ids, out-of-range fields and thousands of random / corrupted / truncated frames
      are counted and dropped; the node keeps running and valid data still flows.
+  8. A junk datagram (ending inside a frame) does not swallow the valid frame of the next one.
+  9. SET_MESSAGE_INTERVAL: accepted by the /mot board, refused (COMMAND_ACK denied) by /att.
+ 10. Commands lost in a full subscriber queue (/q: queue 1) are counted (cmd_lost).
+ Also: ODOMETRY with a MAV_FRAME_LOCAL_FRD (heading-aligned) velocity, and the attitude/position
+ pair sent in reverse order (paired by board time).
 Run by `mavlink_python` (the pinned pymavlink venv, which also sees Debian's rospy).
 """
 import math
@@ -116,9 +121,10 @@ class BridgeWireTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('bridge_wire_test')
-        cls.mot = FakeBoard(24580, 24540)
-        cls.att = FakeBoard(24581, 24541)
-        cls.rec_mot, cls.rec_att = Recorder('/mot'), Recorder('/att')
+        cls.mot = FakeBoard(24580, 24540, command_ack=mav.MAV_RESULT_ACCEPTED)
+        cls.att = FakeBoard(24581, 24541, command_ack=mav.MAV_RESULT_DENIED)
+        cls.q = FakeBoard(24692, 24652)
+        cls.rec_mot, cls.rec_att, cls.rec_q = Recorder('/mot'), Recorder('/att'), Recorder('/q')
         cls.cmd_pub = rospy.Publisher('/mot/motor_speed/command', RotorSpeeds, queue_size=100)
         cls.att_pub = rospy.Publisher('/att/command/attitude_thrust', AttitudeThrust, queue_size=100)
         cls.rng = random.Random(3)
@@ -126,12 +132,13 @@ class BridgeWireTest(unittest.TestCase):
         cls.omega = [100.0, 200.0, 300.0, 400.0, 500.0, 754.0]
         cls.answering = True
         rospy.Subscriber('/mot/odometry', Odometry, cls._answer, queue_size=100)
-        wait_for(lambda: cls.rec_mot.status and cls.rec_att.status, 20.0, 'both bridges')
+        wait_for(lambda: cls.rec_mot.status and cls.rec_att.status and cls.rec_q.status, 20.0, 'the bridges')
 
     @classmethod
     def tearDownClass(cls):
         cls.mot.close()
         cls.att.close()
+        cls.q.close()
 
     @classmethod
     def _answer(cls, odom):
@@ -179,6 +186,16 @@ class BridgeWireTest(unittest.TestCase):
             self.mot.send(odometry_msg(self.mot, 2000 + k, p, q, v, w, child=1))
             wait_for(lambda: len(self.rec_mot.odom) > n0, 2.0, 'odometry')
             self.check_state(self.rec_mot.last(self.rec_mot.odom)[1], p, q, v_world_ned=v, w_frd=w)
+        # MAV_FRAME_LOCAL_FRD velocity (child_frame_id 20: forward/right/down, heading-aligned): the
+        # world velocity is the heading frame's velocity turned by the board yaw (0.9 rad here).
+        yaw = 0.9
+        q_yaw = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]  # NED: yaw about down
+        n0 = len(self.rec_mot.odom)
+        self.mot.send(odometry_msg(self.mot, 3000, [1, 2, -3], q_yaw, [1.0, 0.5, -0.2], [0, 0, 0], child=20))
+        wait_for(lambda: len(self.rec_mot.odom) > n0, 2.0, 'odometry')
+        v_world_ned = [math.cos(yaw) * 1.0 - math.sin(yaw) * 0.5, math.sin(yaw) * 1.0 + math.cos(yaw) * 0.5, -0.2]
+        self.check_state(self.rec_mot.last(self.rec_mot.odom)[1], [1, 2, -3], q_yaw, v_world_ned=v_world_ned,
+                         w_frd=[0, 0, 0])
         # IMU: specific force and rates FRD -> FLU, orientation of the last state.
         n0 = len(self.rec_mot.imu)
         self.mot.send(self.mot.tx.highres_imu_encode(5, 0.5, -0.25, -9.81, 0.1, -0.2, 0.3, 0, 0, 0, 0, 0, 0, 20, 0))
@@ -209,7 +226,18 @@ class BridgeWireTest(unittest.TestCase):
         wait_for(lambda: len(self.rec_att.odom) > n0, 2.0, '/att odometry')
         self.check_state(self.rec_att.last(self.rec_att.odom)[1], [1, -2, -3], q,
                          v_world_ned=[0.3, -0.4, 0.5], w_frd=[0.1, 0.2, 0.3])
-        print('state: 40 ODOMETRY + 1 pair + IMU + ESC_STATUS converted on every axis within %g' % TOL)
+        # The other order (attitude first, as the held-out board sent them): paired by board time,
+        # so the state has this cycle's position, not the one of board time 10.
+        n0 = len(self.rec_att.odom)
+        self.att.send(self.att.tx.attitude_quaternion_encode(20, q[0], q[1], q[2], q[3], 0.1, 0.2, 0.3, [0] * 4))
+        time.sleep(0.1)
+        self.assertEqual(len(self.rec_att.odom), n0, 'the attitude was paired with the old position')
+        self.att.send(self.att.tx.local_position_ned_encode(20, 4.0, 5.0, -6.0, -0.3, 0.4, 0.1))
+        wait_for(lambda: len(self.rec_att.odom) > n0, 2.0, '/att odometry (reversed order)')
+        self.check_state(self.rec_att.last(self.rec_att.odom)[1], [4, 5, -6], q,
+                         v_world_ned=[-0.3, 0.4, 0.1], w_frd=[0.1, 0.2, 0.3])
+        print('state: 41 ODOMETRY (one LOCAL_FRD, yaw 0.9) + 2 pairs (both orders) + IMU + ESC_STATUS '
+              'converted on every axis within %g' % TOL)
 
     # ------------------------------------------------------------------------------------------
     def level_state(self, usec):
@@ -238,10 +266,11 @@ class BridgeWireTest(unittest.TestCase):
         rate, force = [0.2, -0.3, 0.4], [3.0, -6.0, 30.0]
         t1 = time.monotonic()
         n0 = len(self.rec_att.odom)
-        self.att.send(self.att.tx.attitude_quaternion_encode(11, 1, 0, 0, 0, 0, 0, 0, [0] * 4))
-        self.att.send(self.att.tx.local_position_ned_encode(11, 0, 0, -1, 0, 0, 0))
-        self.att.send(self.att.tx.attitude_quaternion_encode(12, 1, 0, 0, 0, 0, 0, 0, [0] * 4))
-        wait_for(lambda: len(self.rec_att.odom) > n0, 2.0, '/att odometry')
+        self.att.send(self.att.tx.attitude_quaternion_encode(21, 1, 0, 0, 0, 0, 0, 0, [0] * 4))
+        self.att.send(self.att.tx.local_position_ned_encode(21, 0, 0, -1, 0, 0, 0))
+        self.att.send(self.att.tx.local_position_ned_encode(22, 0, 0, -1, 0, 0, 0))
+        self.att.send(self.att.tx.attitude_quaternion_encode(22, 1, 0, 0, 0, 0, 0, 0, [0] * 4))
+        wait_for(lambda: len(self.rec_att.odom) > n0 + 1, 2.0, '/att odometry')
         stamp = self.rec_att.last(self.rec_att.odom)[1].header.stamp
         cmd = AttitudeThrust()
         cmd.header.stamp = stamp
@@ -253,7 +282,7 @@ class BridgeWireTest(unittest.TestCase):
         got = wait_for(lambda: self.att.messages('SET_ATTITUDE_TARGET', t1), 2.0, 'SET_ATTITUDE_TARGET')
         t = got[-1][1]
         self.assertEqual(t.type_mask, 32)  # ATTITUDE_TARGET_TYPEMASK_THRUST_BODY_SET
-        self.assertEqual(t.time_boot_ms, 12)  # the board time of the answered state
+        self.assertEqual(t.time_boot_ms, 22)  # the board time of the answered state
         R_ENU_FLU, R_NED_FRD = rot(q_enu), rot(t.q)
         np.testing.assert_allclose(ned_to_enu(R_NED_FRD[:, 0]), R_ENU_FLU[:, 0], atol=TOL)
         np.testing.assert_allclose(ned_to_enu(-R_NED_FRD[:, 1]), R_ENU_FLU[:, 1], atol=TOL)
@@ -477,6 +506,81 @@ class BridgeWireTest(unittest.TestCase):
             time.sleep(0.01)
         self.assertEqual(self.rec_mot.fresh_status()['link'], 'healthy')
         print('stamps: 10 board samples, ODOMETRY and HIGHRES_IMU 3 ms apart -> one stamp each, none ahead of the clock')
+
+
+    # ------------------------------------------------------------------------------------------
+    def test_8_junk_datagram_does_not_swallow_the_next(self):
+        # A UDP datagram is a unit: junk ending inside a frame (here a MAVLink 2 start byte and a
+        # length of 200) must not make the parser eat the next datagram's valid frame as payload.
+        self.answering = False
+        self.mot.odometry = None
+        time.sleep(0.1)
+        s0 = self.rec_mot.fresh_status()
+        got = 0
+        for k in range(50):
+            n0 = len(self.rec_mot.odom)
+            self.mot.send_raw(bytes([0x55, 0xAA, 0xFD, 200, 0, 0]))
+            self.mot.send(odometry_msg(self.mot, 4000 + k, [0.5, 0, -1], [1, 0, 0, 0], [0] * 3, [0] * 3))
+            try:
+                wait_for(lambda: len(self.rec_mot.odom) > n0, 1.0, 'odometry after junk')
+                got += 1
+            except AssertionError:
+                pass
+        s1 = self.rec_mot.fresh_status()
+        truncated = int(s1['rx_truncated']) - int(s0['rx_truncated'])
+        print('junk datagram then a valid one, 50 times: %d valid states published (requirement: all), '
+              'rx_truncated %d' % (got, truncated))
+        self.assertEqual(got, 50)
+        self.assertEqual(truncated, 50)
+
+    # ------------------------------------------------------------------------------------------
+    def test_9_stream_requests(self):
+        # Default ~streams/rates: ODOMETRY 250, HIGHRES_IMU 250, ESC_STATUS 50 Hz, one request at a time.
+        wait_for(lambda: int(self.rec_mot.fresh_status()['streams_accepted']) == 3, 10.0, '/mot streams accepted')
+        wait_for(lambda: int(self.rec_att.fresh_status()['streams_refused']) == 3, 10.0, '/att streams refused')
+        reqs = [m for _, m in self.mot.messages('COMMAND_LONG')]
+        got = sorted((int(m.param1), round(m.param2)) for m in reqs)
+        self.assertEqual(got, [(105, 4000), (291, 20000), (331, 4000)])
+        for m in reqs:
+            self.assertEqual(m.command, mav.MAV_CMD_SET_MESSAGE_INTERVAL)
+            self.assertEqual((m.target_system, m.target_component), (1, 1))
+        self.assertEqual(len(self.att.messages('COMMAND_LONG')), 3)  # a refusal is final: no retry
+        self.assertEqual(int(self.rec_att.fresh_status()['streams_accepted']), 0)
+        print('streams: /mot 3 SET_MESSAGE_INTERVAL accepted (ids 105, 291, 331 at 4000/20000/4000 us); '
+              '/att 3 refused (MAV_RESULT_DENIED), not retried')
+
+    # ------------------------------------------------------------------------------------------
+    def test_10_lost_commands_are_counted(self):
+        # /q subscribes with a queue of 1: a burst of commands overflows it; every one lost is
+        # counted (header.seq gaps) and none silently: received + lost = published.
+        self.q.odometry = self.level_state_q
+        wait_for(lambda: self.rec_q.odom, 3.0, '/q odometry')
+        pub = rospy.Publisher('/q/motor_speed/command', RotorSpeeds, queue_size=10000)
+        wait_for(lambda: pub.get_num_connections() > 0, 5.0, '/q subscriber')
+        stamp = self.rec_q.last(self.rec_q.odom)[1].header.stamp
+        cmd = RotorSpeeds()
+        cmd.header.stamp = stamp
+        cmd.angular_velocities = self.omega
+        pub.publish(cmd)  # the first: the bridge learns this publisher's sequence
+        wait_for(lambda: int(self.rec_q.fresh_status()['cmd_received']) >= 1, 5.0, 'the first command')
+        s0 = self.rec_q.fresh_status()
+        n = 3000
+        for _ in range(n):
+            pub.publish(cmd)
+
+        def counted():
+            s1 = self.rec_q.fresh_status()
+            r, l = int(s1['cmd_received']) - int(s0['cmd_received']), int(s1['cmd_lost']) - int(s0['cmd_lost'])
+            return (r, l) if r + l >= n else None
+        received, lost = wait_for(counted, 20.0, 'every command received or counted lost')
+        print('burst of %d commands into a queue of 1: received %d, counted lost %d (requirement: none '
+              'lost silently, received + lost = %d)' % (n, received, lost, n))
+        self.assertEqual(received + lost, n)
+        self.q.odometry = None
+        pub.unregister()
+
+    def level_state_q(self, usec):
+        return odometry_msg(self.q, usec, [0, 0, -1], [1, 0, 0, 0], [0, 0, 0], [0, 0, 0])
 
 
 if __name__ == '__main__':
