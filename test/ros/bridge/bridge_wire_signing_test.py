@@ -41,6 +41,13 @@ def status_dict(text):
     return dict(kv.split('=', 1) for kv in text.split())
 
 
+def bridge_executable():
+    # roslaunch's lookup (catkin workspaces, then the package): rosrun skips anything below
+    # <package>/build/, which is where a colcon build's devel space lives.
+    import roslib.packages
+    return roslib.packages.find_node('aerial_phri', 'mavlink_bridge')[0]
+
+
 def wait_for(pred, timeout, what):
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
@@ -130,7 +137,7 @@ class SigningTest(unittest.TestCase):
             name = '/bad_signing_%d' % i
             bridge_params(name, path)
             rospy.set_param(name + '/udp/bind_port', 24659)
-            r = subprocess.run(['rosrun', 'aerial_phri', 'mavlink_bridge', '__name:=' + name[1:]],
+            r = subprocess.run([bridge_executable(), '__name:=' + name[1:]],
                                capture_output=True, text=True, timeout=30)
             self.assertEqual(r.returncode, 1, r.stderr)
             self.assertIn("%s/signing/key_file = '%s' %s" % (name, path, expected), r.stderr)
@@ -142,7 +149,7 @@ class SigningTest(unittest.TestCase):
         try:
             board.setup_signing(KEY)
             board.command_ack = mav.MAV_RESULT_ACCEPTED
-            type(self).bridge = subprocess.Popen(['rosrun', 'aerial_phri', 'mavlink_bridge', '__ns:=/sig',
+            type(self).bridge = subprocess.Popen([bridge_executable(), '__ns:=/sig',
                                                   '__name:=mavlink_bridge'])
             state = [0]
 
