@@ -1,6 +1,8 @@
 # mavlink_bridge parameters (private, ~), for the tilted hexarotor on a PX4 board.
 # docs/mavlink_bridge.md explains each choice. Units SI; invalid values stop the node with the
-# parameter's full name in the message.
+# parameter's full name in the message. The node's built-in defaults equal this file; with
+# launch/mavlink_bridge.launch an argument given on the command line (bind_port:=...) wins over the
+# config:= file, and the file wins over the defaults.
 
 transport: udp               # udp | serial
 udp:
@@ -46,3 +48,20 @@ command_source: ""           # publisher node name whose commands are forwarded 
 world_frame: world
 # body_frame: <ns>/base_link (default, from the node's namespace)
 publish_tf: true
+command_queue_size: 100      # commands queued before roscpp drops the oldest (0: unbounded); losses
+                             # are counted from header.seq gaps (status cmd_lost)
+pairing:
+  max_skew: 0.02             # s: ATTITUDE_QUATERNION + LOCAL_POSITION_NED paired by board time within this
+
+streams:                     # SET_MESSAGE_INTERVAL once the link is up (again after a link loss)
+  request: true              # false for boards that refuse or ignore it (configure their streams instead)
+  rates: {ODOMETRY: 250.0, HIGHRES_IMU: 250.0, ESC_STATUS: 50.0}  # Hz; 0 stops a stream. Also
+                             # ATTITUDE_QUATERNION, LOCAL_POSITION_NED (boards without ODOMETRY)
+  ack_timeout: 1.0           # s to wait for COMMAND_ACK before asking again
+  retries: 3                 # then a named warning (streams_unanswered)
+
+signing:                     # MAVLink 2 signing, off unless key_file is set (docs/mavlink_bridge.md)
+  key_file: ""               # 32 raw bytes or 64 hex digits, mode 0600 (group/others: refused)
+  sign_outgoing: true        # sign every frame the bridge sends
+  require_incoming: true     # drop board frames that are unsigned, forged or replayed (counted)
+  link_id: 0                 # this link's id in our signatures (0..255)

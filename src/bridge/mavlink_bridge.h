@@ -8,13 +8,13 @@
  *        publishes. docs/mavlink_bridge.md: setup, firmware versions, limits.
  *
  * In (from the board): HEARTBEAT (link, arming), ODOMETRY or ATTITUDE_QUATERNION +
- * LOCAL_POSITION_NED, HIGHRES_IMU, ESC_STATUS. Out (topics, vehicle namespace): odometry (pose
+ * LOCAL_POSITION_NED (paired by board time), HIGHRES_IMU, ESC_STATUS, COMMAND_ACK. Out (topics, vehicle namespace): odometry (pose
  * in `world` ENU, twist in `<ns>/base_link` FLU), imu (with orientation), motor_speed/measured
  * (rad/s by rotor index), tf world -> <ns>/base_link, mavlink_bridge/status (std_msgs/String,
  * latched, "key=value ..." with link state and counters).
  * In (topics): motor_speed/command (~command_level: motor -> SET_ACTUATOR_CONTROL_TARGET) or
- * command/attitude_thrust (attitude -> SET_ATTITUDE_TARGET). Out (to the board): those, and a
- * HEARTBEAT at 1 Hz (MAV_TYPE_ONBOARD_CONTROLLER).
+ * command/attitude_thrust (attitude -> SET_ATTITUDE_TARGET). Out (to the board): those, a
+ * HEARTBEAT at 1 Hz (MAV_TYPE_ONBOARD_CONTROLLER) and COMMAND_LONG SET_MESSAGE_INTERVAL.
  *
  * Safety: a command goes to the board only if the link is healthy (a valid board message within
  * ~link_timeout and a heartbeat within ~heartbeat_timeout, wall clock), the board's last heartbeat

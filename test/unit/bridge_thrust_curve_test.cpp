@@ -43,7 +43,7 @@ TEST(BridgeThrustCurve, InverseKeepsItsDigitsAtSmallThrust) {
   // Given the curve f(u) = (1 - k) u + k u^2 at small thrust fractions, where the textbook root
   // (-(1 - k) + sqrt((1 - k)^2 + 4 k f)) / (2 k) subtracts two nearly equal numbers,
   // when inverted, then f(u(f)) = f to rounding (relative 1e-14) for every f down to 1e-15 and k
-  // down to 1e-12 (the old form: relative errors up to ~1e-1 at f = 1e-15, printed beside).
+  // down to 1e-12 (the old form: relative errors up to 1 at k = 1e-6, 1e-2 at k = 0.5, printed beside).
   for (double k : {1e-12, 1e-6, 0.3, 0.5, 1.0 - 1e-9}) {
     ThrustCurve c({754.0, k, 0.0});
     double worst = 0.0, worst_old = 0.0;
