@@ -414,6 +414,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
       o.rollspeed = m.rollspeed, o.pitchspeed = m.pitchspeed, o.yawspeed = m.yawspeed;
       bridge::VehicleStateEnu s;
       if (!bridge::decodeOdometry(o, board_limits_, &s, &why)) return reject(why);
+      if (!boardTimeAccepted(m.time_usec, "ODOMETRY.time_usec")) return;
       ++rx_ok_;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -484,6 +485,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
       bridge::ImuFlu imu;
       if (!bridge::decodeImu({{m.xacc, m.yacc, m.zacc}}, {{m.xgyro, m.ygyro, m.zgyro}}, board_limits_, &imu, &why))
         return reject(why);
+      if (!boardTimeAccepted(m.time_usec, "HIGHRES_IMU.time_usec")) return;
       ++rx_ok_;
       sensor_msgs::ImuPtr out(new sensor_msgs::Imu);
       if (!boardStamp(m.time_usec, "HIGHRES_IMU.time_usec", &out->header.stamp)) return;
@@ -514,6 +516,7 @@ void MavlinkBridge::handleFrame(double wall, const void* raw) {
     case MAVLINK_MSG_ID_ESC_STATUS: {
       mavlink_esc_status_t m;
       mavlink_msg_esc_status_decode(&msg, &m);
+      if (!boardTimeAccepted(m.time_usec, "ESC_STATUS.time_usec")) return;
       const std::array<int32_t, 4> rpm{{m.rpm[0], m.rpm[1], m.rpm[2], m.rpm[3]}};
       // Twice omega_max (in rpm) is absurd for any ESC of this vehicle.
       const double max_rpm = 2.0 * curve_params_.omega_max * 60.0 / (2.0 * M_PI);
@@ -608,19 +611,22 @@ bool MavlinkBridge::boardStamp(uint64_t board_usec, const char* field, ros::Time
   return boardStampLocked(board_usec, field, stamp);
 }
 
-bool MavlinkBridge::boardStampLocked(uint64_t board_usec, const char* field, ros::Time* stamp) {
-  const ros::Time now = ros::Time::now();
+bool MavlinkBridge::boardTimeAccepted(uint64_t board_usec, const char* field) {
   // ros::Time holds uint32 seconds: 4294967295 s = 4.29e15 us.
   constexpr uint64_t kMaxRosTimeUsec = 4294967295ull * 1000000ull;
   const uint64_t limit = stamps_ == Stamps::kBoard ? kMaxRosTimeUsec : bridge::BoardClock::kMaxBoardUsec;
-  if (stamps_ != Stamps::kArrival && board_usec > limit) {
-    ++rx_rejected_;
-    AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: board message rejected: %s = %llu us exceeds %llu us "
-                              "(not a boot or UNIX time; ~stamps %s)", field,
-                              static_cast<unsigned long long>(board_usec), static_cast<unsigned long long>(limit),
-                              stamps_ == Stamps::kBoard ? "board" : "synced");
-    return false;
-  }
+  if (stamps_ == Stamps::kArrival || board_usec <= limit) return true;
+  ++rx_rejected_;
+  AERIAL_PHRI_WARN_THROTTLE(1.0, "mavlink_bridge: board message rejected: %s = %llu us exceeds %llu us "
+                            "(not a boot or UNIX time; ~stamps %s)", field,
+                            static_cast<unsigned long long>(board_usec), static_cast<unsigned long long>(limit),
+                            stamps_ == Stamps::kBoard ? "board" : "synced");
+  return false;
+}
+
+bool MavlinkBridge::boardStampLocked(uint64_t board_usec, const char* field, ros::Time* stamp) {
+  const ros::Time now = ros::Time::now();
+  if (!boardTimeAccepted(board_usec, field)) return false;
   switch (stamps_) {
     case Stamps::kBoard:
       stamp->fromNSec(board_usec * 1000u);

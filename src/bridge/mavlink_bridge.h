@@ -109,6 +109,8 @@ class MavlinkBridge {
   /// for ~stamps board): the message is rejected, counted, warned about with `field`.
   bool boardStamp(uint64_t board_usec, const char* field, ros::Time* stamp);
   bool boardStampLocked(uint64_t board_usec, const char* field, ros::Time* stamp);  // mutex_ held
+  /// The range check of boardStamp alone (counted in rx_rejected, warned about naming `field`).
+  bool boardTimeAccepted(uint64_t board_usec, const char* field);
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<MavlinkBridgeImpl> impl_;

@@ -401,8 +401,10 @@ class BridgeWireTest(unittest.TestCase):
             lambda: odometry_msg(self.mot, 1, [0, 0, 0], [1, 0, 0, 0], [0] * 3, [float('inf'), 0, 0]),
             lambda: self.mot.tx.highres_imu_encode(1, 0, NAN, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0),
             lambda: self.mot.tx.esc_status_encode(0, 1, [0, 2000000000, 0, 0], [0] * 4, [0] * 4),
+            # board time 2^63 us: stamps were up to 1.4 ms ahead of the host clock; now refused
+            lambda: odometry_msg(self.mot, 1 << 63, [0, 0, 0], [1, 0, 0, 0], [0] * 3, [0] * 3),
         ]
-        for i in range(350):
+        for i in range(400):
             self.mot.send(bad[i % len(bad)]())
             if i % 20 == 0:
                 time.sleep(0.002)
@@ -410,9 +412,9 @@ class BridgeWireTest(unittest.TestCase):
         s1 = self.rec_mot.fresh_status()
         wrong = int(s1['rx_wrong_source']) - int(s0['rx_wrong_source'])
         rejected = int(s1['rx_rejected']) - int(s0['rx_rejected'])
-        print('wrong ids: %d of 600 counted; out of range: %d of 350 counted' % (wrong, rejected))
+        print('wrong ids: %d of 600 counted; out of range: %d of 400 counted' % (wrong, rejected))
         self.assertEqual(wrong, 600)
-        self.assertEqual(rejected, 350)
+        self.assertEqual(rejected, 400)
         # Garbage: random bytes, valid frames with flipped bytes, truncated frames, unknown ids.
         rng = random.Random(11)
         good = odometry_msg(self.mot, 1, [1, 2, 3], [1, 0, 0, 0], [0] * 3, [0] * 3).pack(self.mot.tx)
