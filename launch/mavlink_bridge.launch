@@ -20,6 +20,7 @@
   <arg name="device" default="" doc="(empty: the config file's serial/device)"/>
   <arg name="baud" default="" doc="(empty: the config file's serial/baud)"/>
   <arg name="command_level" default="" doc="motor | attitude (empty: the config file's)"/>
+  <arg name="signing_key_file" default="" doc="MAVLink 2 signing key, mode 0600 (empty: the config file's signing/key_file)"/>
   <arg name="controller" default="true"/>
   <arg name="timeline" default="" doc="plays config/timeline_NAME.yaml (empty: none)"/>
   <arg name="timeline_file" default="$(eval '' if timeline == '' else find('aerial_phri') + '/config/timeline_' + timeline + '.yaml')"
@@ -59,6 +60,7 @@
       <param if="$(eval device != '')" name="serial/device" type="str" value="$(arg device)"/>
       <param if="$(eval str(baud) != '')" name="serial/baud" type="int" value="$(arg baud)"/>
       <param if="$(eval command_level != '')" name="command_level" type="str" value="$(arg command_level)"/>
+      <param if="$(eval signing_key_file != '')" name="signing/key_file" type="str" value="$(arg signing_key_file)"/>
     </node>
     <node if="$(arg controller)" pkg="nodelet" type="nodelet" name="controller"
           args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true" clear_params="true">

@@ -10,10 +10,14 @@ pymavlink fake board that signs its frames and checks the bridge's.
   3. Unsigned, forged (another key), replayed (captured signed frames sent again) and too old (a
      new stream one and a half minutes behind) frames are counted (rx_unsigned, rx_forged,
      rx_replayed) and dropped: none of their states is published; the loop keeps running.
+  4. The closed loop flies signed: bridge_closed_loop.test's hexarotor hover with the bridge
+     signing and requiring signatures, a pymavlink relay signing the board emulator's frames
+     (signed_closed_loop.launch), within the same bounds (1.5 x the direct run's).
 Run by `mavlink_python` (the pinned pymavlink venv, which also sees Debian's rospy).
 """
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -206,6 +210,55 @@ class SigningTest(unittest.TestCase):
             self.assertEqual(sig.badsig_count, 0)
         finally:
             board.close()
+
+    def test_3_signed_closed_loop_flies(self):
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'control'))
+        from flight_test import Recorder, dist, quat_angle, rms  # noqa: E402
+        from rosgraph_msgs.msg import Clock
+        end_time, direct = 20.0, {'rms': 0.01, 'max': 0.02, 'att_rms': 0.02}  # as bridge_closed_loop_test.py
+        clock = [0.0]
+        rospy.Subscriber('/clock', Clock, lambda m: clock.__setitem__(0, m.clock.to_sec()), queue_size=10)
+        status, relay = {}, {}
+        rospy.Subscriber('/hex/mavlink_bridge/status', String,
+                         lambda m: status.update(kv.split('=', 1) for kv in m.data.split()), queue_size=10)
+        rospy.Subscriber('/signing_relay/status', String,
+                         lambda m: relay.update(kv.split('=', 1) for kv in m.data.split()), queue_size=10)
+        rec = Recorder('/hex')
+        here = os.path.dirname(os.path.abspath(__file__))
+        launch = subprocess.Popen(['roslaunch', os.path.join(here, 'signed_closed_loop.launch'),
+                                   'key_file:=' + self.key_file], start_new_session=True)
+        try:
+            wall0 = time.time()
+            while clock[0] < end_time + 0.5 and time.time() - wall0 < 150 and launch.poll() is None:
+                time.sleep(0.05)
+            self.assertIsNone(launch.poll(), 'the signed closed loop launch ended early')
+            time.sleep(0.6)
+        finally:
+            os.killpg(launch.pid, signal.SIGINT)
+            try:
+                launch.wait(20)
+            except subprocess.TimeoutExpired:
+                os.killpg(launch.pid, signal.SIGKILL)
+        s = [x for x in rec.samples() if 6.0 <= x[0] <= end_time]
+        e = [dist(x[1], x[4]) for x in s]
+        a = [quat_angle(x[2], x[5]) for x in s]
+        print('signed closed loop: %d states from 6 s to %.0f s (%.1f s wall); position error RMS %.2f mm '
+              '(limit %.1f mm), max %.2f mm (limit %.1f mm); attitude error RMS %.4f rad (limit %.3f rad); '
+              'relay: %s; bridge: rx_unsigned %s rx_forged %s rx_replayed %s tx_commands %s'
+              % (len(s), end_time, time.time() - wall0, 1e3 * rms(e), 1.5e3 * direct['rms'],
+                 1e3 * max(e) if e else float('nan'), 1.5e3 * direct['max'], rms(a), 1.5 * direct['att_rms'],
+                 ' '.join('%s=%s' % kv for kv in sorted(relay.items())), status.get('rx_unsigned'),
+                 status.get('rx_forged'), status.get('rx_replayed'), status.get('tx_commands')))
+        self.assertGreater(len(s), 0.4 * (end_time - 6.0) * 500)
+        self.assertLess(rms(e), 1.5 * direct['rms'])
+        self.assertLess(max(e), 1.5 * direct['max'])
+        self.assertLess(rms(a), 1.5 * direct['att_rms'])
+        self.assertEqual(status.get('signing'), '1')
+        self.assertEqual(int(status.get('rx_unsigned', -1)) + int(status.get('rx_forged', -1)) +
+                         int(status.get('rx_replayed', -1)), 0)
+        self.assertGreater(int(status.get('tx_commands', 0)), 0.8 * end_time * 500)
+        self.assertEqual(int(relay.get('bridge_bad', -1)), 0)
+        self.assertGreater(int(relay.get('bridge_good', 0)), 0.8 * end_time * 500)
 
 
 if __name__ == '__main__':
