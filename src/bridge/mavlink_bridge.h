@@ -8,8 +8,8 @@
  *        publishes. docs/mavlink_bridge.md: setup, firmware versions, limits.
  *
  * In (from the board): HEARTBEAT (link, arming), ODOMETRY or ATTITUDE_QUATERNION +
- * LOCAL_POSITION_NED (paired by board time), HIGHRES_IMU, ESC_STATUS, COMMAND_ACK. Out (topics, vehicle namespace): odometry (pose
- * in `world` ENU, twist in `<ns>/base_link` FLU), imu (with orientation), motor_speed/measured
+ * LOCAL_POSITION_NED (paired by board time), HIGHRES_IMU, ESC_STATUS, COMMAND_ACK. Out (topics,
+ * vehicle namespace): odometry (pose in `world` ENU, twist in `<ns>/base_link` FLU), imu (with orientation), motor_speed/measured
  * (rad/s by rotor index), tf world -> <ns>/base_link, mavlink_bridge/status (std_msgs/String,
  * latched, "key=value ..." with link state and counters).
  * In (topics): motor_speed/command (~command_level: motor -> SET_ACTUATOR_CONTROL_TARGET) or

@@ -244,10 +244,10 @@ class SigningTest(unittest.TestCase):
         a = [quat_angle(x[2], x[5]) for x in s]
         print('signed closed loop: %d states from 6 s to %.0f s (%.1f s wall); position error RMS %.2f mm '
               '(limit %.1f mm), max %.2f mm (limit %.1f mm); attitude error RMS %.4f rad (limit %.3f rad); '
-              'relay: %s; bridge: rx_unsigned %s rx_forged %s rx_replayed %s tx_commands %s'
-              % (len(s), end_time, time.time() - wall0, 1e3 * rms(e), 1.5e3 * direct['rms'],
+              'lockstep republishes %d (start-up); relay: %s; bridge: rx_unsigned %s rx_forged %s rx_replayed %s '
+              'tx_commands %s' % (len(s), end_time, time.time() - wall0, 1e3 * rms(e), 1.5e3 * direct['rms'],
                  1e3 * max(e) if e else float('nan'), 1.5e3 * direct['max'], rms(a), 1.5 * direct['att_rms'],
-                 ' '.join('%s=%s' % kv for kv in sorted(relay.items())), status.get('rx_unsigned'),
+                 rec.timeouts, ' '.join('%s=%s' % kv for kv in sorted(relay.items())), status.get('rx_unsigned'),
                  status.get('rx_forged'), status.get('rx_replayed'), status.get('tx_commands')))
         self.assertGreater(len(s), 0.4 * (end_time - 6.0) * 500)
         self.assertLess(rms(e), 1.5 * direct['rms'])

@@ -8,6 +8,9 @@
   <node pkg="aerial_phri" type="multirotor_sim" name="sim" output="screen" required="true">
     <param name="noise" value="true"/>
     <param name="lockstep" value="true"/>
+    <!-- The relay (Python) may start seconds after the rest on a loaded machine: the first state's
+         round trip then waits for it (republished each lockstep_timeout, 1 s), up to 30 times. -->
+    <param name="max_missed_answers" value="30"/>
     <rosparam subst_value="true">
       vehicles:
         - name: sim_hex
