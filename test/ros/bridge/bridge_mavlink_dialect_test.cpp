@@ -3,6 +3,9 @@
 // the thrust_body extension of SET_ATTITUDE_TARGET.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include <aerial_phri/mavlink.h>
 
 TEST(BridgeMavlinkDialect, CrcExtrasMatchUpstream) {
@@ -62,4 +65,22 @@ TEST(BridgeMavlinkDialect, ThrustBodyRoundTrip) {
   for (uint16_t i = 0; i < len; ++i)
     if (mavlink_frame_char_buffer(&buffer2, &rx2, bytes[i], &out, &st) == MAVLINK_FRAMING_BAD_CRC) ++bad;
   EXPECT_EQ(bad, 1);
+}
+
+// The signing hash is the MAVLink C library's SHA-256 (mavlink_sha256.h, first 48 bits): FIPS
+// 180-2 test vectors (appendix B.1 "abc", B.2 the two-block message), and a 1000000-byte message.
+TEST(BridgeMavlinkDialect, SigningSha256MatchesFipsVectors) {
+  auto sha48 = [](const std::string& msg, int repeat) {
+    mavlink_sha256_ctx ctx;
+    mavlink_sha256_init(&ctx);
+    for (int i = 0; i < repeat; ++i) mavlink_sha256_update(&ctx, msg.data(), static_cast<uint32_t>(msg.size()));
+    uint8_t out[6];
+    mavlink_sha256_final_48(&ctx, out);
+    char hex[13];
+    for (int i = 0; i < 6; ++i) std::snprintf(hex + 2 * i, 3, "%02x", out[i]);
+    return std::string(hex);
+  };
+  EXPECT_EQ(sha48("abc", 1), "ba7816bf8f01");  // ba7816bf 8f01cfea ...
+  EXPECT_EQ(sha48("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq", 1), "248d6a61d206");
+  EXPECT_EQ(sha48(std::string(1000, 'a'), 1000), "cdc76e5c9914");  // one million 'a'
 }
