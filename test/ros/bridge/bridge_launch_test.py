@@ -20,15 +20,22 @@ import yaml
 NODE = '/hex/mavlink_bridge/'
 
 
+def launch_file():
+    """launch/mavlink_bridge.launch by its full path: under ctest the package is found twice
+    (install space and source tree), which `roslaunch PKG FILE` refuses."""
+    pkg = subprocess.check_output(['rospack', 'find', 'aerial_phri'], universal_newlines=True).strip()
+    return os.path.join(pkg, 'launch', 'mavlink_bridge.launch')
+
+
 def dump(*args):
-    r = subprocess.run(['roslaunch', '--dump-params', 'aerial_phri', 'mavlink_bridge.launch', 'controller:=false']
+    r = subprocess.run(['roslaunch', '--dump-params', launch_file(), 'controller:=false']
                        + list(args), capture_output=True, text=True, timeout=60)
     ok = r.returncode == 0 and 'Unable to load' not in r.stdout  # --dump-params exits 0 on a load error
     return (0 if ok else 1), (yaml.safe_load(r.stdout) if ok else None), r.stdout + r.stderr
 
 
 def parse(*args):  # roslaunch --nodes: exit 1 on a refused argument
-    r = subprocess.run(['roslaunch', '--nodes', 'aerial_phri', 'mavlink_bridge.launch'] + list(args),
+    r = subprocess.run(['roslaunch', '--nodes', launch_file()] + list(args),
                        capture_output=True, text=True, timeout=60)
     return r.returncode, r.stdout + r.stderr
 
