@@ -37,7 +37,21 @@
   <arg name="real_time_factor" default="1.0" doc="paced: target sim seconds per wall second"/>
   <arg name="lockstep" default="$(eval str(realtime).lower() != 'free')"/>
   <arg name="paced" value="$(eval str(lockstep).lower() in ['true', '1'] and str(realtime).lower() in ['true', '1', 'paced'])"/>
-  <arg name="manager" default="flight_manager"/>
+  <arg name="manager" default="flight_manager" doc="the nodelet manager's name (in the session's namespace)"/>
+  <!-- Sessions (docs/launch_files.md "Sessions"): master = the only session on its master (nodes
+       /sim, /<manager>, /report at the launch's namespace; sim time on /clock; /sim/* statistics),
+       as every tool expects; own = a session of its own, everything under the vehicle namespace
+       (<ns>/<manager>, <ns>/report, sim time on <ns>/clock, <ns>/sim/*; the simulator is <ns>_sim),
+       so several sessions share one master, each in its own world and sim time. -->
+  <arg name="session" default="master" doc="master | own"/>
+  <arg name="own_session" value="$(eval session == 'own')"/>
+  <!-- The namespace this launch runs in (ROS_NAMESPACE, default /), ending in /: names are
+       relative to it; the full names below are what participants and loaders compare. -->
+  <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
+  <arg name="ns_full" value="$(arg root)$(arg ns)"/>
+  <arg name="session_ns" value="$(eval ns if own_session else root)"/>
+  <arg name="manager_full" value="$(eval root + (ns + '/' if own_session else '') + manager)"/>
+  <arg name="sim_name" value="$(eval ns + '_sim' if own_session else 'sim')"/>
   <arg name="realtime_priority" default="0" doc="controller: SCHED_FIFO priority of its callback thread, 0 off"/>
   <arg name="lock_memory" default="false" doc="controller: mlockall"/>
   <!-- docs/executor.md: inline = the simulator's thread runs the manager's participants; empty = inline in lockstep, threads in real time -->
@@ -64,6 +78,9 @@
     <arg name="law" value="$(arg law)"/>
     <arg name="observer" value="$(arg observer)"/>
     <arg name="executor" value="$(arg executor)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="require_ns" value="true"/>
+    <arg name="session" value="$(arg session)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -82,10 +99,10 @@
   <!-- Lockstep participants: the controller and the trajectory are required (a missing answer
        stops the run), the observer and the admittance optional (dropped with a warning). -->
   <arg name="observer_participant" if="$(arg use_observer)"
-       value=", {name: observer, topic: wrench/estimate, node: /$(arg manager), required: false}"/>
+       value=", {name: observer, topic: wrench/estimate, node: $(arg manager_full), required: false}"/>
   <arg name="observer_participant" unless="$(arg use_observer)" value=""/>
   <arg name="admittance_participant" if="$(arg admittance)"
-       value=", {name: admittance, topic: reference, node: /$(arg manager), required: false}"/>
+       value=", {name: admittance, topic: reference, node: $(arg manager_full), required: false}"/>
   <arg name="admittance_participant" unless="$(arg admittance)" value=""/>
   <!-- recorder:=true: a recorder answers each state on recorder/ack (any stamped message), so the
        lockstep run cannot outpace it and it loses no message. Optional participant. The report
@@ -97,14 +114,20 @@
   <arg name="recorder_participant" unless="$(arg recorder)" value=""/>
 
   <param name="/use_sim_time" value="true"/>
+  <!-- An own session's sim time and statistics: every node of it below (and the manager process,
+       whose remappings the simulator's /clock and /sim/* publishers and roscpp's clock follow). -->
+  <remap if="$(arg own_session)" from="/clock" to="$(arg ns_full)/clock"/>
+  <remap if="$(arg own_session)" from="/sim/lockstep_timeouts" to="$(arg ns_full)/sim/lockstep_timeouts"/>
+  <remap if="$(arg own_session)" from="/sim/rejected_messages" to="$(arg ns_full)/sim/rejected_messages"/>
+  <remap if="$(arg own_session)" from="/sim/rejected_messages/by_topic" to="$(arg ns_full)/sim/rejected_messages/by_topic"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
+  <node ns="$(arg session_ns)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
     <!-- The trajectory player blocks in a service call to the controller (takeoff, land): the
          manager needs more threads than nodelets that may block. -->
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
+  <node pkg="nodelet" type="nodelet" name="$(arg sim_name)" args="load aerial_phri/multirotor_sim $(arg manager_full)"
         output="screen" required="true" clear_params="true">
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
@@ -118,8 +141,8 @@
         - name: $(arg ns)
           urdf: $(find aerial_phri)/urdf/$(arg vehicle).urdf
           initial_position: [0.0, 0.0, 0.0]
-          participants: [{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
-                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true}
+          participants: [{name: controller, topic: motor_speed/command, node: $(arg manager_full), required: true},
+                         {name: trajectory, topic: reference/nominal, node: $(arg manager_full), required: true}
                          $(arg observer_participant) $(arg admittance_participant) $(arg recorder_participant)]
     </rosparam>
   </node>
@@ -127,14 +150,14 @@
   <arg name="envelope_share" default="0.8" doc="trajectory: peak demand allowed, share of the rotor envelope"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="controller"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true" clear_params="true">
+          args="load aerial_phri/multirotor_controller $(arg manager_full)" output="screen" required="true" clear_params="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
       <param name="model_inertia_scale" value="$(arg model_inertia_scale)"/>
       <param name="disturbance_feedback" value="$(arg disturbance_feedback)"/>
       <!-- States come only from the simulator (a nodelet of this manager): others are counted, ignored. -->
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
       <!-- Real time: the sim awaits nobody, so the controller must not wait for the reference. -->
       <param name="reference_lockstep" value="$(arg lockstep)"/>
       <param name="estimate_lockstep" value="$(arg lockstep)"/>
@@ -149,7 +172,7 @@
       <remap from="wrench/estimate" to="$(arg feedback_estimate_topic)"/>
     </node>
     <node if="$(arg use_observer)" pkg="nodelet" type="nodelet" name="observer"
-          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen" clear_params="true">
+          args="load aerial_phri/wrench_observer $(arg manager_full)" output="screen" clear_params="true">
       <param name="mode" value="$(arg observer)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
@@ -157,7 +180,7 @@
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_observer.yaml"/>
     </node>
     <node if="$(arg admittance)" pkg="nodelet" type="nodelet" name="admittance"
-          args="load aerial_phri/admittance /$(arg manager)" output="screen" clear_params="true">
+          args="load aerial_phri/admittance $(arg manager_full)" output="screen" clear_params="true">
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
       <param name="compliant" value="$(arg compliant)"/>
@@ -171,9 +194,9 @@
     <!-- The trajectory checks the timeline against the rotor envelope of the vehicle and
          stretches segments that ask for more than envelope_share of it (docs/timelines.md). -->
     <node pkg="nodelet" type="nodelet" name="trajectory"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true" clear_params="true">
+          args="load aerial_phri/trajectory $(arg manager_full)" output="screen" required="true" clear_params="true">
       <param name="timeline" value="$(arg timeline_file)"/>
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="envelope_share" value="$(arg envelope_share)"/>
     </node>
@@ -183,15 +206,15 @@
        <ns>/recorder, bag <output_dir>/<ns>_<title>.bag, closed at duration), then reads the bag,
        prints the figures, writes the plots and ends the launch. /usr/bin/python3: the ROS Python,
        whatever python3 comes first on PATH. output_dir relative: to the caller's directory. -->
-  <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report"
+  <node if="$(arg report)" ns="$(arg session_ns)" pkg="aerial_phri" type="scenario_report.py" name="report"
         output="screen" required="true" launch-prefix="/usr/bin/python3" clear_params="true">
     <rosparam subst_value="true">
-      namespaces: [$(arg ns)]
+      namespaces: [$(arg ns_full)]
       duration: $(arg duration)
       settle_after: $(arg settle_after)
       output_dir: $(arg output_dir)
       title: $(arg timeline)_$(arg law)
-      manager: /$(arg manager)
+      manager: $(arg manager_full)
     </rosparam>
   </node>
   <!-- rviz:=true: the vehicle from its URDF, tf, true and estimated wrench, references, path. -->
@@ -200,7 +223,7 @@
       <arg name="ns" value="$(arg ns)"/>
       <arg name="vehicle" value="$(arg vehicle)"/>
     </include>
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"
+    <node ns="$(arg session_ns)" pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"
           clear_params="true"/>
   </group>
 </launch>

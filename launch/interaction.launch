@@ -7,10 +7,18 @@
        rostopic echo /hex/wrench/estimate
      roslaunch aerial_phri interaction.launch [vehicle:=hexarotor_tilted|crazyflie_x] [compliant:=false] [rviz:=true]
        [realtime:=paced|free|false] [real_time_factor:=1.0]
-     Namespace: /hex for the hexarotor, /quad for the Crazyflie. -->
+     Namespace: /hex for the hexarotor, /quad for the Crazyflie; ns:=NAME for a session of its own
+     (several on one master: ns:=hexA in one terminal, ns:=hexB in another). -->
 <launch>
   <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x | crazyflie_plus | octorotor_tilted"/>
-  <arg name="ns" default="$(eval 'quad' if vehicle.startswith('crazyflie') else 'hex')"/>
+  <!-- ns:=NAME (one ROS name) starts a session of its own (session:=own, docs/launch_files.md
+       "Sessions"): the vehicle and every node of the run under /NAME, its sim time on /NAME/clock,
+       so two of them (ns:=hexA, ns:=hexB) fly side by side on one master, each in its own world.
+       Without ns the vehicle is /hex (/quad) and the run is the master's only session (/clock). -->
+  <arg name="ns" default="" doc="empty: /hex (/quad), the master's only session; NAME: a session of its own under /NAME"/>
+  <arg name="vehicle_ns" value="$(eval ns if ns != '' else ('quad' if vehicle.startswith('crazyflie') else 'hex'))"/>
+  <arg name="session" default="$(eval 'master' if ns == '' else 'own')" doc="master | own"/>
+  <arg name="manager" default="flight_manager" doc="the nodelet manager's name"/>
   <arg name="law" default="$(eval 'geometric' if vehicle.startswith('crazyflie') else 'super_twisting')"/>
   <arg name="compliant" default="true"/>
   <!-- Paced lockstep (realtime:=true = paced, the default): held to the wall clock at
@@ -34,7 +42,9 @@
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="hover"/>
-    <arg name="ns" value="$(arg ns)"/>
+    <arg name="ns" value="$(arg vehicle_ns)"/>
+    <arg name="session" value="$(arg session)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="report" value="false"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="realtime" value="$(arg realtime)"/>

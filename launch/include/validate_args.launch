@@ -23,6 +23,11 @@
        wall clock (hardware-like). -->
   <arg name="realtime" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
+  <!-- ns: the vehicle namespace, one relative ROS name (empty: not checked unless require_ns);
+       session: master | own (docs/launch_files.md "Sessions") -->
+  <arg name="ns" default=""/>
+  <arg name="require_ns" default="false"/>
+  <arg name="session" default="master"/>
   <!-- space-separated booleans to check, each "name=value" -->
   <arg name="booleans" default=""/>
   <!-- space-separated numbers that must be finite and > 0, each "name=value" -->
@@ -55,6 +60,14 @@
 
   <arg name="check_transport" value="$(eval transport in ['udp', 'serial'] or {}['transport:=%s is not valid; valid: udp | serial' % transport])"/>
   <arg name="check_command_level" value="$(eval command_level in ['motor', 'attitude'] or {}['command_level:=%s is not valid; valid: motor | attitude' % command_level])"/>
+
+  <!-- A vehicle namespace is one relative ROS name: the launch puts it under the namespace it
+       runs in (ROS_NAMESPACE), and frames (<ns>/base_link) and participants' node names are built
+       from it, so a leading / or a nested or illegal name would break them. -->
+  <arg name="check_ns_empty" value="$(eval str(ns) != '' or not require_ns or {}['ns:= must not be empty: the vehicle namespace, e.g. ns:=hex'])"/>
+  <arg name="check_ns_relative" value="$(eval str(ns)[:1] != '/' or {}['ns:=%s must be relative (no leading /): a launch puts its vehicle under the namespace it runs in (ROS_NAMESPACE, default /); use ns:=%s' % (ns, str(ns).strip('/'))])"/>
+  <arg name="check_ns_name" value="$(eval str(ns) == '' or (str(ns).isascii() and str(ns)[:1].isalpha() and str(ns).replace('_', '').isalnum()) or {}['ns:=%s is not a valid vehicle namespace: one ROS name of letters, digits and _, starting with a letter (e.g. hexA, hex_2)' % ns])"/>
+  <arg name="check_session" value="$(eval session in ['master', 'own'] or {}['session:=%s is not valid; valid: master (the only session on its master: /clock, /sim/*) | own (everything under the vehicle namespace, sim time on NS/clock: several sessions on one master)' % session])"/>
 
   <arg name="check_realtime" value="$(eval str(realtime).lower() in ['false', '0', 'true', '1', 'paced', 'free'] or {}['realtime:=%s is not valid; valid: false (lockstep, as fast as it goes) | true = paced (lockstep held to the wall clock at real_time_factor) | free (free-running wall clock, hardware-like)' % realtime])"/>
   <arg name="check_real_time_factor" value="$(eval (str(real_time_factor).replace('.', '', 1).isdigit() and 0 &lt; float(real_time_factor) &lt;= 1000) or {}['real_time_factor:=%s is not valid; valid: a number in (0, 1000] (1: real time; used with realtime:=paced)' % real_time_factor])"/>
