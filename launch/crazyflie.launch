@@ -1,5 +1,10 @@
 <!-- The experiments of "Flying robots used as haptic interfaces": Crazyflie-class quadrotor, take off, unsmoothed steps, land. -->
 <launch>
+  <!-- ns:=NAME: a session of its own under /NAME (session:=own, docs/launch_files.md "Sessions");
+       empty: /quad, the master's only session. manager: the nodelet manager's name. -->
+  <arg name="ns" default="" doc="empty: /quad (the master's only session); NAME: a session of its own under /NAME"/>
+  <arg name="session" default="$(eval 'master' if ns == '' else 'own')" doc="master | own"/>
+  <arg name="manager" default="flight_manager"/>
   <arg name="law" default="cascaded_pid"/>
   <arg name="vehicle" default="crazyflie_plus"/>
   <arg name="report" default="true"/>
@@ -15,7 +20,9 @@
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="crazyflie"/>
-    <arg name="ns" value="quad"/>
+    <arg name="ns" value="$(eval ns if ns != '' else 'quad')"/>
+    <arg name="session" value="$(arg session)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -206,8 +206,14 @@
        <ns>/recorder, bag <output_dir>/<ns>_<title>.bag, closed at duration), then reads the bag,
        prints the figures, writes the plots and ends the launch. /usr/bin/python3: the ROS Python,
        whatever python3 comes first on PATH. output_dir relative: to the caller's directory. -->
+  <!-- report_required (true): the report, when done (or failed), ends the launch quietly (its
+       ~end_launch: SIGINT to roslaunch, as Ctrl-C; not required="true", which would print a red
+       "REQUIRED process [report] has died!" after every good run); false: it only exits (a test
+       reads its files). -->
+  <arg name="report_required" default="true"/>
   <node if="$(arg report)" ns="$(arg session_ns)" pkg="aerial_phri" type="scenario_report.py" name="report"
-        output="screen" required="true" launch-prefix="/usr/bin/python3" clear_params="true">
+        output="screen" launch-prefix="/usr/bin/python3" clear_params="true">
+    <param name="end_launch" value="$(arg report_required)"/>
     <rosparam subst_value="true">
       namespaces: [$(arg ns_full)]
       duration: $(arg duration)

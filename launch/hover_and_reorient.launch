@@ -1,5 +1,10 @@
 <!-- Rajappa (thesis) §5.7.1 hover and reorient, tilted-propeller hexarotor, headless. -->
 <launch>
+  <!-- ns:=NAME: a session of its own under /NAME (session:=own, docs/launch_files.md "Sessions");
+       empty: /hex, the master's only session. manager: the nodelet manager's name. -->
+  <arg name="ns" default="" doc="empty: /hex (the master's only session); NAME: a session of its own under /NAME"/>
+  <arg name="session" default="$(eval 'master' if ns == '' else 'own')" doc="master | own"/>
+  <arg name="manager" default="flight_manager"/>
   <arg name="law" default="feedback_linearization"/>
   <arg name="report" default="true"/>
   <arg name="output_dir" default="output"/>
@@ -14,7 +19,9 @@
     <arg name="vehicle" value="hexarotor_tilted"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="hover_and_reorient"/>
-    <arg name="ns" value="hex"/>
+    <arg name="ns" value="$(eval ns if ns != '' else 'hex')"/>
+    <arg name="session" value="$(arg session)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -34,12 +34,14 @@
   <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05)"/>
   <arg name="lockstep" default="$(eval str(realtime).lower() != 'free')"/>
   <arg name="rviz" default="false" doc="true: watch it in rviz (rviz/hex.rviz); best with realtime:=true"/>
+  <arg name="manager" default="flight_manager" doc="the nodelet manager's name"/>
   <arg name="title" default="$(eval 'push_interaction_' + ('compliant' if str(compliant).lower() == 'true' else 'stiff'))"/>
   <include file="$(find aerial_phri)/launch/flight.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="push_interaction"/>
     <arg name="ns" value="hex"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="report" value="false"/>
     <arg name="model_mass_scale" value="$(arg model_scale)"/>
@@ -63,14 +65,16 @@
       <rosparam command="load" file="$(arg pushes_file)"/>
     </node>
   </group>
-  <!-- false: a test reads the report's files after it (the report then does not end the launch) -->
+  <!-- true: the report ends the launch quietly when done (~end_launch, see flight.launch);
+       false: a test reads the report's files after it (the report then does not end the launch) -->
   <arg name="report_required" default="true"/>
-  <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen" required="$(arg report_required)"
+  <node pkg="aerial_phri" type="scenario_report.py" name="report" output="screen"
         launch-prefix="/usr/bin/python3" clear_params="true">
+    <param name="end_launch" value="$(arg report_required)"/>
     <rosparam command="load" file="$(arg pushes_file)"/>
     <rosparam command="load" ns="admittance" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
     <param name="compliant" value="$(arg compliant)"/>
-    <param name="manager" value="/flight_manager"/>
+    <param name="manager" value="$(arg manager)"/>
     <rosparam subst_value="true">
       namespaces: [hex]
       duration: $(arg duration)

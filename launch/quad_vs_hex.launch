@@ -26,7 +26,11 @@
   <arg name="paced" value="$(eval str(lockstep).lower() in ['true', '1'] and str(realtime).lower() in ['true', '1', 'paced'])"/>
   <arg name="rviz" default="false"/>
   <arg name="lockstep_timeout" default="1.0"/>
-  <arg name="manager" default="flight_manager"/>
+  <arg name="manager" default="flight_manager" doc="the nodelet manager's name"/>
+  <!-- The namespace this launch runs in (ROS_NAMESPACE, default /), ending in /: participants and
+       loaders compare full node names. -->
+  <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
+  <arg name="manager_full" value="$(arg root)$(arg manager)"/>
   <!-- The simulator stops stepping at stop_after s (default: once the recorders have closed their
        bags; scripts/screenshot_rviz.sh freezes the scene with it). -->
   <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05)"/>
@@ -42,10 +46,10 @@
 
   <arg name="recorder" value="$(eval report and lockstep)"/>
   <arg name="recorder_participant" value="$(eval ', {name: recorder, topic: recorder/ack, required: false}' if recorder else '')"/>
-  <arg name="stack" value="{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
-                           {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true},
-                           {name: observer, topic: wrench/estimate, node: /$(arg manager), required: false},
-                           {name: admittance, topic: reference, node: /$(arg manager), required: false}"/>
+  <arg name="stack" value="{name: controller, topic: motor_speed/command, node: $(arg manager_full), required: true},
+                           {name: trajectory, topic: reference/nominal, node: $(arg manager_full), required: true},
+                           {name: observer, topic: wrench/estimate, node: $(arg manager_full), required: false},
+                           {name: admittance, topic: reference, node: $(arg manager_full), required: false}"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
@@ -106,10 +110,12 @@
   <!-- One report for both namespaces. Its per-push lines take one push list and one stiffness,
        and the two vehicles have their own, so it scores deviations only; the per-push figures of
        both vehicles (displacement vs F/K) are checked by test/ros/launch/quad_vs_hex.test. -->
-  <!-- false: a test reads the report's files after it (the report then does not end the launch) -->
+  <!-- true: the report ends the launch quietly when done (~end_launch, see flight.launch);
+       false: a test reads the report's files after it (the report then does not end the launch) -->
   <arg name="report_required" default="true"/>
   <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report" output="screen"
-        required="$(arg report_required)" launch-prefix="/usr/bin/python3" clear_params="true">
+        launch-prefix="/usr/bin/python3" clear_params="true">
+    <param name="end_launch" value="$(arg report_required)"/>
     <param name="compliant" value="$(arg compliant)"/>
     <rosparam subst_value="true">
       namespaces: [hex, quad]
@@ -118,7 +124,7 @@
       output_dir: $(arg output_dir)
       title: quad_vs_hex
       await_push: true
-      manager: /$(arg manager)
+      manager: $(arg manager_full)
     </rosparam>
   </node>
 

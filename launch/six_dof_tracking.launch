@@ -5,6 +5,11 @@
      the report), model_scale (the controller's model mass and inertia vs the URDF),
      envelope_share (the trajectory node's ~envelope_share). -->
 <launch>
+  <!-- ns:=NAME: a session of its own under /NAME (session:=own, docs/launch_files.md "Sessions");
+       empty: /hex, the master's only session. manager: the nodelet manager's name. -->
+  <arg name="ns" default="" doc="empty: /hex (the master's only session); NAME: a session of its own under /NAME"/>
+  <arg name="session" default="$(eval 'master' if ns == '' else 'own')" doc="master | own"/>
+  <arg name="manager" default="flight_manager"/>
   <arg name="law" default="feedback_linearization"/>
   <arg name="report" default="true"/>
   <arg name="recorder" default="$(arg report)"/>
@@ -15,7 +20,9 @@
     <arg name="vehicle" value="hexarotor_tilted"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="six_dof_tracking"/>
-    <arg name="ns" value="hex"/>
+    <arg name="ns" value="$(eval ns if ns != '' else 'hex')"/>
+    <arg name="session" value="$(arg session)"/>
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="duration" value="55.0"/>
     <arg name="report" value="$(arg report)"/>
     <arg name="recorder" value="$(arg recorder)"/>

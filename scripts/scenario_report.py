@@ -13,8 +13,8 @@ run starts however fast it then goes (~await_push: true to wait for it without ~
 it reads the bag (every topic joined to the odometry by
 its header stamp, the lockstep contract; the run info, URDF, pushes and stiffness, it published
 latched on <ns>/run_info and the recorder wrote to the bag too), prints the report, writes
-<ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (mark it
-required).
+<ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (~end_launch:
+true; the launch files set it, not `required`, so a successful run ends quietly).
 
 Parameters: ~namespaces (list, e.g. [hex]), ~duration (s, sim time), ~settle_after (s: errors
 are scored from then on), ~output_dir (relative: to the directory roslaunch was started from; the
@@ -168,9 +168,14 @@ def wait_for_publisher(topic, wall_timeout):
     return False
 
 
+END_LAUNCH = [False]  # ~end_launch, read at start (the master may be gone at the end)
+
+
 def main():
     rospy.init_node("scenario_report")
-    namespaces = ["/" + ns.strip("/") for ns in rospy.get_param("~namespaces", ["hex"])]
+    END_LAUNCH[0] = bool(rospy.get_param("~end_launch", False))
+    # Relative names are relative to this node's namespace (ROS_NAMESPACE), as roslaunch resolves them.
+    namespaces = [rospy.resolve_name(str(ns)).rstrip("/") for ns in rospy.get_param("~namespaces", ["hex"])]
     duration = float(rospy.get_param("~duration", 30.0))
     settle = float(rospy.get_param("~settle_after", 10.0))
     out_dir = absolute_output_dir(rospy.get_param("~output_dir", "output"))
@@ -182,7 +187,7 @@ def main():
     mode = ""
     if rospy.has_param("~compliant"):
         mode = "admittance compliant" if rospy.get_param("~compliant") else "admittance stiff"
-    manager = rospy.get_param("~manager", "/flight_manager")
+    manager = rospy.resolve_name(rospy.get_param("~manager", "flight_manager"))
     await_push = bool(rospy.get_param("~await_push", bool(pushes)))
     wall_timeout = float(rospy.get_param("~wall_timeout", 600.0))
     if not (math.isfinite(duration) and duration > 0):
@@ -227,8 +232,12 @@ def main():
         rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
         # The recorder's loader (nodelet load) lives as long as this report; the simulator, which
         # awaits every declared participant before its first step, starts once it is connected.
+        # With this node's global remappings (an own session's <ns>/clock): the loader follows the
+        # same sim time as the manager it loads into.
+        remaps = ["%s:=%s" % (k, v) for k, v in rospy.names.get_resolved_mappings().items()
+                  if k.startswith("/")]
         loaders.append(subprocess.Popen([nodelet_bin, "load", "aerial_phri/lockstep_recorder", manager,
-                                         "__name:=recorder", "__ns:=" + ns]))
+                                         "__name:=recorder", "__ns:=" + ns] + remaps))
     wall0 = time.time()
     try:  # while the run goes: the plotting libraries take a second or two to import
         import numpy  # noqa: F401
@@ -287,5 +296,18 @@ def main():
     sys.exit(0 if ok else 1)
 
 
+def end_launch():
+    """~end_launch (true for a scenario run by hand, false under rostest): when the report is done,
+    or failed, it ends the roslaunch that started it with SIGINT, as Ctrl-C would: a quiet shutdown,
+    where a required node that exits makes roslaunch print a red "REQUIRED process [report] has
+    died!" after every successful run."""
+    if END_LAUNCH[0]:
+        sys.stdout.flush()
+        os.kill(os.getppid(), signal.SIGINT)
+
+
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    finally:
+        end_launch()

@@ -1,16 +1,51 @@
 #!/usr/bin/env bash
 # Runs a scenario with rviz under Xvfb (software GL) and saves a PNG of the screen when sim time
 # reaches AT seconds; then stops everything it started.
-#   bash scripts/screenshot_rviz.sh [OUT.png] [AT] [LAUNCH] [launch args...]
-# Default: docs/screenshot_hexarotor.png of push_interaction.launch in lockstep, the simulator
-# frozen at t = 17 s (stop_after:=17; the picture does not depend on machine load): the hexarotor
-# 2 s into the 2 N shove, the true wrench red, the observer's estimate blue, the shaped reference
-# displaced from the nominal one. Other launch files: pass their arguments after LAUNCH (e.g.
-# realtime:=true); rviz:=true is added. Needs the build sourced (install/setup.bash) and
-# Xvfb + imagemagick (scripts/install_deps.sh). Its own roscore on a free port.
+#   bash scripts/screenshot_rviz.sh [--docs] [--force] [--dry-run] [OUT.png] [AT] [LAUNCH] [launch args...]
+# OUT is relative to the directory you call it from (default: ./screenshot_hexarotor.png). Files
+# in the repository's docs/ are never overwritten unless asked: --docs writes the default picture
+# to docs/screenshot_hexarotor.png (or OUT, under docs/), --force overwrites any existing OUT.
+# --dry-run prints where the picture would go and exits.
+# Default scene: push_interaction.launch in lockstep, the simulator frozen at t = 17 s
+# (stop_after:=17; the picture does not depend on machine load): the hexarotor 2 s into the 2 N
+# shove, the true wrench red, the observer's estimate blue, the shaped reference displaced from the
+# nominal one. Other launch files: pass their arguments after LAUNCH (e.g. realtime:=true);
+# rviz:=true is added. Needs the build sourced (install/setup.bash) and Xvfb + imagemagick
+# (scripts/install_deps.sh). Its own roscore on a free port.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-out=${1:-docs/screenshot_hexarotor.png}
+caller=$(pwd)
+repo=$(cd "$(dirname "$0")/.." && pwd)
+docs=0 force=0 dry=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --docs) docs=1; shift ;;
+    --force) force=1; shift ;;
+    --dry-run) dry=1; shift ;;
+    --) shift; break ;;
+    -*) echo "screenshot_rviz: unknown option $1 (valid: --docs --force --dry-run)" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
+if [ $# -gt 0 ] && [ -n "$1" ]; then
+  out=$1
+  if [ "$docs" = 1 ] && [ "${out#/}" = "$out" ] && [ "${out#docs/}" = "$out" ]; then out="docs/$out"; fi
+  base=$([ "$docs" = 1 ] && [ "${out#/}" = "$out" ] && echo "$repo" || echo "$caller")
+else
+  out=screenshot_hexarotor.png
+  [ "$docs" = 1 ] && out=docs/screenshot_hexarotor.png
+  base=$([ "$docs" = 1 ] && echo "$repo" || echo "$caller")
+fi
+case "$out" in /*) ;; *) out="$base/$out" ;; esac
+out=$(realpath -m -- "$out")
+case "$out" in
+  "$repo"/docs/*)
+    if [ -e "$out" ] && [ "$docs" = 0 ] && [ "$force" = 0 ]; then
+      echo "screenshot_rviz: $out exists in the repository's docs/: not overwritten (--docs or --force to replace it)" >&2
+      exit 2
+    fi ;;
+esac
+if [ "$dry" = 1 ]; then echo "screenshot_rviz: would write $out"; exit 0; fi
+cd "$repo"
 at=${2:-17}
 launch=${3:-push_interaction.launch}
 shift $(( $# < 3 ? $# : 3 ))

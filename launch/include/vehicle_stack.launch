@@ -8,7 +8,11 @@
   <arg name="ns"/>
   <arg name="vehicle"/>
   <arg name="law"/>
-  <arg name="manager"/>
+  <arg name="manager" doc="the nodelet manager: relative to the launch's namespace (ROS_NAMESPACE), or a full name"/>
+  <!-- The namespace this launch runs in (ROS_NAMESPACE, default /), ending in /: participants and
+       loaders compare full node names. -->
+  <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
+  <arg name="manager_full" value="$(eval manager if manager.startswith('/') else root + manager)"/>
   <arg name="timeline_file"/>
   <arg name="lockstep" default="true"/>
   <arg name="model_scale" default="1.0"/>
@@ -16,19 +20,21 @@
   <include file="$(find aerial_phri)/launch/include/validate_args.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="require_ns" value="true"/>
     <arg name="booleans" value="lockstep=$(arg lockstep) compliant=$(arg compliant)"/>
     <arg name="positive" value="model_scale=$(arg model_scale)"/>
   </include>
   <arg name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="controller" clear_params="true"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/multirotor_controller $(arg manager_full)" output="screen" required="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(arg urdf)"/>
       <param name="model_mass_scale" value="$(arg model_scale)"/>
       <param name="model_inertia_scale" value="$(arg model_scale)"/>
       <param name="disturbance_feedback" value="true"/>
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
       <param name="reference_lockstep" value="$(arg lockstep)"/>
       <param name="estimate_lockstep" value="$(arg lockstep)"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
@@ -36,7 +42,7 @@
       <remap from="wrench/estimate" to="wrench/estimate/untared"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="observer" clear_params="true"
-          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen">
+          args="load aerial_phri/wrench_observer $(arg manager_full)" output="screen">
       <param name="mode" value="momentum"/>
       <param name="urdf" value="$(arg urdf)"/>
       <param name="model_mass_scale" value="$(arg model_scale)"/>
@@ -44,7 +50,7 @@
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_observer.yaml"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="admittance" clear_params="true"
-          args="load aerial_phri/admittance /$(arg manager)" output="screen">
+          args="load aerial_phri/admittance $(arg manager_full)" output="screen">
       <param name="urdf" value="$(arg urdf)"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
       <param name="compliant" value="$(arg compliant)"/>
@@ -54,9 +60,9 @@
       <param name="require_controller_state" value="true"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="trajectory" clear_params="true"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/trajectory $(arg manager_full)" output="screen" required="true">
       <param name="timeline" value="$(arg timeline_file)"/>
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
     </node>
   </group>
 </launch>
