@@ -69,6 +69,16 @@
   <arg name="estimate_topic" default="wrench/estimate" doc="the wrench estimate the admittance reads (and disturbance feedback, unless it is the observer's: then its untared twin)"/>
   <!-- rviz:=true: watch it (rviz/<rviz_config>.rviz; robot_state_publisher spins the rotors). -->
   <arg name="rviz" default="false"/>
+  <!-- For scenarios built on this one (haptic.launch): extra YAML for the controller's private
+       parameters, for the simulator's vehicle entry (e.g. its hand grip), extra lockstep
+       participants (", {name: ..., topic: ..., node: ..., required: false}"), the report's title,
+       extra parameters (YAML) and a parameter file for the report. -->
+  <arg name="controller_params" default="{}"/>
+  <arg name="sim_vehicle_params" default=""/>
+  <arg name="extra_participants" default=""/>
+  <arg name="title" default="$(arg timeline)_$(arg law)"/>
+  <arg name="report_params" default="{}"/>
+  <arg name="report_params_file" default=""/>
   <arg name="rviz_config" default="$(eval 'quad' if vehicle.startswith('crazyflie') else 'hex')"/>
 
   <!-- Every argument with a fixed set of values is checked here, before any node starts: a bad
@@ -141,9 +151,10 @@
         - name: $(arg ns)
           urdf: $(find aerial_phri)/urdf/$(arg vehicle).urdf
           initial_position: [0.0, 0.0, 0.0]
+          $(arg sim_vehicle_params)
           participants: [{name: controller, topic: motor_speed/command, node: $(arg manager_full), required: true},
                          {name: trajectory, topic: reference/nominal, node: $(arg manager_full), required: true}
-                         $(arg observer_participant) $(arg admittance_participant) $(arg recorder_participant)]
+                         $(arg observer_participant) $(arg admittance_participant) $(arg extra_participants) $(arg recorder_participant)]
     </rosparam>
   </node>
 
@@ -167,6 +178,7 @@
            lock_memory (mlockall): applied when permitted, a named warning when not. -->
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
       <param name="lock_memory" value="$(arg lock_memory)"/>
+      <rosparam subst_value="true">$(arg controller_params)</rosparam>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
       <remap unless="$(arg admittance)" from="reference" to="reference/nominal"/>
       <remap from="wrench/estimate" to="$(arg feedback_estimate_topic)"/>
@@ -219,9 +231,11 @@
       duration: $(arg duration)
       settle_after: $(arg settle_after)
       output_dir: $(arg output_dir)
-      title: $(arg timeline)_$(arg law)
+      title: $(arg title)
       manager: $(arg manager_full)
     </rosparam>
+    <rosparam if="$(eval report_params_file != '')" command="load" file="$(arg report_params_file)"/>
+    <rosparam subst_value="true">$(arg report_params)</rosparam>
   </node>
   <!-- rviz:=true: the vehicle from its URDF, tf, true and estimated wrench, references, path. -->
   <group if="$(arg rviz)">

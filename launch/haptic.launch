@@ -23,7 +23,11 @@
   <!-- Bad values stop roslaunch with the valid ones listed (the pattern of include/validate_args.launch). -->
   <arg name="_check_vehicle" value="$(eval vehicle in ['hexarotor_tilted', 'crazyflie_x'] or {}['vehicle:=%s is not valid for haptic.launch; valid: hexarotor_tilted | crazyflie_x' % vehicle])"/>
   <arg name="law" default="$(eval {'hexarotor_tilted': 'feedback_linearization', 'crazyflie_x': 'geometric'}[vehicle])"/>
-  <arg name="ns" default="$(eval {'hexarotor_tilted': 'hex', 'crazyflie_x': 'quad'}[vehicle])"/>
+  <!-- ns:=NAME: a session of its own under /NAME (session:=own, docs/launch_files.md "Sessions");
+       empty: /hex (/quad), the master's only session. -->
+  <arg name="ns" default="" doc="empty: /hex (/quad), the master's only session; NAME: a session of its own"/>
+  <arg name="vehicle_ns" value="$(eval ns if ns != '' else {'hexarotor_tilted': 'hex', 'crazyflie_x': 'quad'}[vehicle])"/>
+  <arg name="session" default="$(eval 'master' if ns == '' else 'own')" doc="master | own"/>
   <arg name="environment" default="$(eval {'hexarotor_tilted': 'wall', 'crazyflie_x': 'spring'}[vehicle])"/>
   <arg name="environment_file" default="$(find aerial_phri)/config/$(arg vehicle)_haptic_$(arg environment).yaml"/>
   <arg name="hand" default="scripted" doc="scripted | interactive"/>
@@ -56,102 +60,96 @@
   <arg name="noise" default="true"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="haptic_manager"/>
+  <arg name="executor" default="" doc="inline | threads (empty: inline in lockstep, threads in real time)"/>
   <arg name="recorder" default="false"/>
+  <!-- The report (scripts/scenario_report.py, as every scenario's): records the run to
+       <output_dir>/<ns>_haptic_<environment>_<law>.bag, prints per rendered component the felt
+       (hand/wrench) vs the desired wrench over the hold, the error against the 10 % budget and the
+       stability, writes the plots (..._haptic.png among them) and ends the launch at duration.
+       Default: with the scripted hand; the interactive hand runs until you stop it. -->
+  <arg name="report" default="$(arg scripted)"/>
+  <arg name="report_required" default="true"/>
+  <arg name="duration" default="17.0" doc="s sim: the report closes the bag here (scripted: the hand lets go at 12 s)"/>
+  <arg name="output_dir" default="output"/>
   <!-- stop_after (s sim, 0: never) and stats_file: the simulator's (a test's two identical runs). -->
-  <arg name="stop_after" default="0.0"/>
+  <arg name="stop_after" default="$(eval float(arg('duration')) + 0.05 if arg('report') else 0.0)"/>
   <arg name="stats_file" default=""/>
   <arg name="virtual_environment" default="true"/>
   <arg name="haptic_lockstep" value="$(eval lockstep and virtual_environment)"/>
-  <arg name="ve_participant" if="$(arg virtual_environment)"
-       value=", {name: virtual_environment, topic: haptic/wrench_desired, node: /$(arg manager), required: false}"/>
-  <arg name="ve_participant" unless="$(arg virtual_environment)" value=""/>
   <arg name="rviz" default="false" doc="true: watch it in rviz"/>
-  <arg name="rviz_config" value="$(eval 'haptic' if ns == 'hex' else 'quad')"/>
+  <arg name="rviz_config" value="$(eval 'haptic' if vehicle == 'hexarotor_tilted' else 'quad')"/>
+
+  <!-- Full names (ROS_NAMESPACE; an own session's nodes live under the vehicle namespace), as
+       flight.launch builds them: the controller takes haptic/wrench_desired only from the manager. -->
+  <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
+  <arg name="own_session" value="$(eval session == 'own')"/>
+  <arg name="ns_full" value="$(arg root)$(arg vehicle_ns)"/>
+  <arg name="manager_full" value="$(eval root + (vehicle_ns + '/' if own_session else '') + manager)"/>
+  <!-- Only the environment nodelet (in this manager) may ask for a wrench. -->
+  <arg name="haptic_source" value="$(eval manager_full if virtual_environment else '')"/>
+  <arg name="ve_participant" if="$(arg virtual_environment)"
+       value=", {name: virtual_environment, topic: haptic/wrench_desired, node: $(arg manager_full), required: false}"/>
+  <arg name="ve_participant" unless="$(arg virtual_environment)" value=""/>
   <!-- The scripted hand's lockstep answer is its pose (hand/pose stamped t_k, frame none while it
        holds nothing), applied from the physics step at t_k. -->
-  <arg name="hand_participant" if="$(arg scripted)" value=", {name: hand, topic: hand/pose, node: /$(arg ns)/hand, required: false}"/>
+  <arg name="hand_participant" if="$(arg scripted)" value=", {name: hand, topic: hand/pose, node: $(arg ns_full)/hand, required: false}"/>
   <arg name="hand_participant" unless="$(arg scripted)" value=""/>
-  <arg name="recorder_participant" if="$(arg recorder)" value=", {name: recorder, topic: recorder/ack, required: false}"/>
-  <arg name="recorder_participant" unless="$(arg recorder)" value=""/>
 
-  <param name="/use_sim_time" value="true"/>
+  <!-- The simulator, the manager, the controller (haptic mode), the trajectory, the report and
+       rviz: flight.launch, as every scenario. -->
+  <include file="$(find aerial_phri)/launch/flight.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="law" value="$(arg law)"/>
+    <arg name="timeline" value="haptic"/>
+    <arg name="ns" value="$(arg vehicle_ns)"/>
+    <arg name="session" value="$(arg session)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="realtime" value="$(arg realtime)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <arg name="executor" value="$(arg executor)"/>
+    <arg name="stop_after" value="$(arg stop_after)"/>
+    <arg name="stats_file" value="$(arg stats_file)"/>
+    <arg name="recorder" value="$(eval recorder or report)"/>
+    <arg name="report" value="$(arg report)"/>
+    <arg name="report_required" value="$(arg report_required)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="output_dir" value="$(arg output_dir)"/>
+    <arg name="title" value="haptic_$(arg environment)_$(arg law)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(arg rviz_config)"/>
+    <arg name="extra_participants" value="$(arg ve_participant) $(arg hand_participant)"/>
+    <arg name="sim_vehicle_params" value="hand: {stiffness: $(arg hand_stiffness), damping: $(arg hand_damping), rotational_stiffness: $(arg hand_rotational_stiffness), rotational_damping: $(arg hand_rotational_damping), handle_point: $(arg handle_point)}"/>
+    <arg name="controller_params" value="{haptic: true, haptic_start: $(arg haptic_start), haptic_lockstep: $(arg haptic_lockstep),
+        haptic_source: '$(arg haptic_source)', haptic_quad_lateral: $(arg quad_lateral),
+        haptic_hand_stiffness: $(arg hand_stiffness), haptic_hand_damping: $(arg hand_damping),
+        haptic_environment: virtual_environment/virtual_environment, haptic_handle_point: $(arg handle_point)}"/>
+    <!-- The report's haptic part: the hand script (its hold window) and the handle point. -->
+    <arg name="report_params_file" value="$(arg environment_file)"/>
+    <arg name="report_params" value="{haptic: {handle_point: $(arg handle_point), virtual_environment: $(arg virtual_environment)}}"/>
+  </include>
 
-  <node clear_params="true" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
-    <param name="num_worker_threads" value="4"/>
-  </node>
-
-  <node clear_params="true" pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
-        output="screen" required="true">
-    <param name="noise" value="$(arg noise)"/>
-    <param name="lockstep" value="$(arg lockstep)"/>
-    <param name="real_time_factor" value="$(eval float(real_time_factor) if paced else 0.0)"/>
-    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
-    <param name="stop_after" value="$(arg stop_after)"/>
-    <param name="stats_file" value="$(arg stats_file)"/>
-    <rosparam subst_value="true">
-      vehicles:
-        - name: $(arg ns)
-          urdf: $(find aerial_phri)/urdf/$(arg vehicle).urdf
-          initial_position: [0.0, 0.0, 0.0]
-          hand: {stiffness: $(arg hand_stiffness), damping: $(arg hand_damping),
-                 rotational_stiffness: $(arg hand_rotational_stiffness),
-                 rotational_damping: $(arg hand_rotational_damping), handle_point: $(arg handle_point)}
-          participants: [{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
-                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true}
-                         $(arg ve_participant) $(arg hand_participant) $(arg recorder_participant)]
-    </rosparam>
-  </node>
-
-  <group ns="$(arg ns)">
-    <node clear_params="true" pkg="nodelet" type="nodelet" name="controller"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true">
-      <param name="law" value="$(arg law)"/>
-      <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
-      <param name="state_source" value="/$(arg manager)"/>
-      <param name="reference_lockstep" value="$(arg lockstep)"/>
-      <param name="haptic" value="true"/>
-      <param name="haptic_start" value="$(arg haptic_start)"/>
-      <param name="haptic_lockstep" value="$(arg haptic_lockstep)"/>
-      <!-- Only the environment nodelet (in this manager) may ask for a wrench. -->
-      <param name="haptic_source" value="$(eval '/' + manager if virtual_environment else '')"/>
-      <param name="haptic_quad_lateral" value="$(arg quad_lateral)"/>
-      <!-- The grip the force-mode stability limit is computed for (the simulator's, below), and
-           where the environment's stiffness is read from (the virtual_environment node's). -->
-      <param name="haptic_hand_stiffness" value="$(arg hand_stiffness)"/>
-      <param name="haptic_hand_damping" value="$(arg hand_damping)"/>
-      <param name="haptic_environment" value="virtual_environment/virtual_environment"/>
-      <rosparam subst_value="true">haptic_handle_point: $(arg handle_point)</rosparam>
-      <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
-      <remap from="reference" to="reference/nominal"/>
-    </node>
+  <!-- An own session's sim time: these nodes follow <ns>/clock too (flight.launch's remappings do
+       not reach past its include). -->
+  <remap if="$(arg own_session)" from="/clock" to="$(arg ns_full)/clock"/>
+  <group ns="$(arg vehicle_ns)">
     <node clear_params="true" if="$(arg virtual_environment)" pkg="nodelet" type="nodelet" name="virtual_environment"
-          args="load aerial_phri/virtual_environment /$(arg manager)" output="screen" required="true">
+          args="load aerial_phri/virtual_environment $(arg manager_full)" output="screen" required="true">
       <rosparam command="load" file="$(arg environment_file)"/>
       <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
-    </node>
-    <node clear_params="true" pkg="nodelet" type="nodelet" name="trajectory"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true">
-      <param name="timeline" value="$(find aerial_phri)/config/timeline_haptic.yaml"/>
-      <param name="state_source" value="/$(arg manager)"/>
     </node>
     <node clear_params="true" if="$(arg scripted)" pkg="aerial_phri" type="haptic_hand.py" name="hand" output="screen"
           launch-prefix="/usr/bin/python3">
       <rosparam command="load" file="$(arg environment_file)"/>
       <rosparam subst_value="true">handle_point: $(arg handle_point)</rosparam>
     </node>
-  </group>
-  <!-- rviz:=true: the vehicle, its wrench arrows and references (include/rviz_vehicle.launch), the
-       hand with the force it feels and the virtual walls (scripts/haptic_markers.py). -->
-  <group if="$(arg rviz)">
-    <include file="$(find aerial_phri)/launch/include/rviz_vehicle.launch">
-      <arg name="ns" value="$(arg ns)"/>
-      <arg name="vehicle" value="$(arg vehicle)"/>
-    </include>
-    <node clear_params="true" ns="$(arg ns)" pkg="aerial_phri" type="haptic_markers.py" name="haptic_markers"
+    <!-- rviz:=true: the hand with the force it feels and the virtual walls (flight.launch draws the
+         vehicle, its wrench arrows and references). -->
+    <node clear_params="true" if="$(arg rviz)" pkg="aerial_phri" type="haptic_markers.py" name="haptic_markers"
           launch-prefix="/usr/bin/python3">
       <rosparam command="load" file="$(arg environment_file)"/>
     </node>
-    <node clear_params="true" pkg="rviz" type="rviz" name="rviz"
-          args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"/>
   </group>
 </launch>
