@@ -39,6 +39,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # aerial_phri_plots next to this script
 import aerial_phri_plots as plots  # noqa: E402
+import haptic_report  # noqa: E402
 
 import rospy  # noqa: E402
 import yaml  # noqa: E402
@@ -145,6 +146,27 @@ def summarize(run, settle, pushes, title, stiffness, mode):
     return out
 
 
+def haptic_section(bag, ns, haptic, duration, out_dir, name, title):
+    """Prints the haptic figures of one vehicle (scripts/haptic_report.py); returns them and the
+    manifest entry of <name>_haptic.png (None without matplotlib)."""
+    script = rospy.get_param("~hand_script", {}) or {}
+    haptic_start = float(rospy.get_param("~haptic/haptic_start", rospy.get_param(ns + "/controller/haptic_start", 6.0)))
+    release = float(script.get("release_time", duration))
+    release = min(release, duration)
+    # The hold: the last second before the hand lets go (the hand has stopped moving by then).
+    window = (max(haptic_start, release - 1.0), release)
+    handle = [float(x) for x in haptic.get("handle_point", [0.0, 0.0, 0.0])]
+    data = haptic_report.read(bag, ns)
+    h = haptic_report.figures(data, window, handle, haptic_start, release, duration)
+    haptic_report.print_figures(h)
+    try:
+        fig = haptic_report.plot(data, h, os.path.join(out_dir, name + "_haptic.png"), "%s: %s" % (ns, title),
+                                 max(0.0, haptic_start - 1.0))
+    except ImportError:
+        fig = None
+    return h, fig
+
+
 def absolute_output_dir(path):
     """A relative ~output_dir is relative to the caller's directory: roslaunch runs nodes in
     $ROS_HOME, but keeps the caller's $PWD in their environment."""
@@ -190,6 +212,10 @@ def main():
     manager = rospy.resolve_name(rospy.get_param("~manager", "flight_manager"))
     await_push = bool(rospy.get_param("~await_push", bool(pushes)))
     wall_timeout = float(rospy.get_param("~wall_timeout", 600.0))
+    # ~haptic (haptic.launch): {handle_point: [m, body], virtual_environment: bool}; with the
+    # environment file's ~hand_script (its release_time ends the hold window) and ~haptic_start.
+    haptic = rospy.get_param("~haptic", None)
+    topics = list(plots.RECORDED_TOPICS) + (haptic_report.TOPICS if haptic else [])
     if not (math.isfinite(duration) and duration > 0):
         rospy.logfatal("scenario_report: `%s` must be > 0 s" % rospy.resolve_name("~duration"))
         sys.exit(2)
@@ -229,7 +255,7 @@ def main():
         if await_push and not wait_for_publisher(ns + "/push", 30.0):
             rospy.logwarn("scenario_report: nobody publishes %s/push after 30 s wall: recording without the "
                           "scripted pushes" % ns)
-        rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
+        rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=topics, stop_after=duration))
         # The recorder's loader (nodelet load) lives as long as this report; the simulator, which
         # awaits every declared participant before its first step, starts once it is connected.
         # With this node's global remappings (an own session's <ns>/clock): the loader follows the
@@ -266,6 +292,11 @@ def main():
         except ImportError:
             manifest = dict(figures=[], csv=None)
             print("  (matplotlib missing: no plot)")
+        if haptic:
+            h, fig = haptic_section(done[ns], ns, haptic, duration, out_dir, name[ns], title)
+            summary["haptic"] = h
+            if fig:
+                manifest["figures"].append(fig)
         summary.update(bag=os.path.abspath(done[ns]), figures=[f["file"] for f in manifest["figures"]],
                        csv=manifest["csv"], wall_time_s=run_wall)
         entries.append(manifest)
@@ -301,9 +332,16 @@ def end_launch():
     or failed, it ends the roslaunch that started it with SIGINT, as Ctrl-C would: a quiet shutdown,
     where a required node that exits makes roslaunch print a red "REQUIRED process [report] has
     died!" after every successful run."""
-    if END_LAUNCH[0]:
-        sys.stdout.flush()
-        os.kill(os.getppid(), signal.SIGINT)
+    if not END_LAUNCH[0]:
+        return
+    sys.stdout.flush()
+    try:  # never a rostest (a test reads the report's files after it): only a roslaunch
+        parent = open("/proc/%d/cmdline" % os.getppid(), "rb").read().split(b"\0")
+    except OSError:
+        parent = []
+    if any(os.path.basename(a) == b"rostest" for a in parent[:2]):
+        return
+    os.kill(os.getppid(), signal.SIGINT)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
   <arg name="vehicle" default="hexarotor_tilted"/>
   <arg name="ns" default="$(eval {'hexarotor_tilted': 'hex', 'crazyflie_x': 'quad'}[vehicle])"/>
   <include file="$(find aerial_phri)/launch/haptic.launch">
+    <arg name="report" value="false"/>
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="recorder" value="true"/>
     <arg name="stats_file" value="$(arg stats_file)"/>

@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""launch/haptic.launch itself with its report (haptic_report.test: hexarotor, 200 N/m wall,
+scripted hand, lockstep, default noise, 17 s): the report's haptic figures are checked against
+hand/wrench and haptic/wrench_desired recomputed here, independently, from the report's own bag
+with rosbag's reader (not the report's parser).
+
+Requirements (issue "the researcher's bench": "its report prints per rendered component the felt
+(hand/wrench) vs desired wrench, steady-state error, and stability; it records a bag and writes
+plots like the other scenarios"; docs/haptics.md's 10 % budget, per component): over the hold
+window [11, 12] s (the last second before the hand lets go at 12 s):
+  - the report's felt and desired means equal the ones recomputed here (to 1e-9 N, N m);
+  - every component within its budget: a force component within 10 % of |F_desired|, a couple
+    component within 10 % of max(|M_desired|, |P| |F_desired|), P the handle point;
+  - the report says stable (no growing ripple, tilt < 0.3 rad, at rest after the release);
+  - the bag, the CSV and the plots (tracking, rotors, wrench and the haptic figure) exist."""
+import json
+import math
+import os
+import time
+import unittest
+
+import rosbag
+import rospy
+import rostest
+
+NAMES = ("f_x", "f_y", "f_z", "m_x", "m_y", "m_z")
+HOLD = (11.0, 12.0)
+HANDLE = (0.0, 0.0, -0.10)
+# Asserted beside the requirement: the measured f_x (docs/haptics.md: -3.172 N felt vs -3.120 N
+# desired in the haptic rostest over the same window) within 2 % of it.
+FX_FELT = -3.172
+
+
+def norm(v):
+    return math.sqrt(sum(a * a for a in v))
+
+
+class HapticReportTest(unittest.TestCase):
+    def test_report(self):
+        out_dir = rospy.get_param("~output_dir")
+        stem = os.path.join(out_dir, "hex_haptic_wall_feedback_linearization")
+        deadline = time.time() + 400
+        while time.time() < deadline and not os.path.exists(stem + "_report.json"):
+            time.sleep(0.5)
+        self.assertTrue(os.path.exists(stem + "_report.json"), "the report wrote no %s_report.json" % stem)
+        time.sleep(1.0)  # the file is written in one go; give its close a moment
+        report = json.load(open(stem + "_report.json"))
+        h = report.get("haptic")
+        self.assertIsNotNone(h, "the report has no haptic section")
+        self.assertNotIn("error", h, h.get("error"))
+        print("\n=== haptic report (launch/haptic.launch, hexarotor, wall) ===")
+        print("  report window %s s, frame %s, %d states" % (h["window_s"], h["frame"], h["states"]))
+        self.assertEqual(h["frame"], "world")
+        self.assertAlmostEqual(h["window_s"][0], HOLD[0], places=9)
+        self.assertAlmostEqual(h["window_s"][1], HOLD[1], places=9)
+
+        # --- recomputed here from the bag, with rosbag's own reader ---------------------------
+        hand, desired, odom = {}, {}, set()
+        with rosbag.Bag(report["bag"]) as bag:
+            for topic, m, _ in bag.read_messages(topics=["/hex/hand/wrench", "/hex/haptic/wrench_desired",
+                                                        "/hex/odometry"]):
+                k = m.header.stamp.to_nsec()
+                if topic == "/hex/odometry":
+                    odom.add(k)
+                    continue
+                self.assertEqual(m.header.frame_id, "world", "%s in frame %s" % (topic, m.header.frame_id))
+                f, t = m.wrench.force, m.wrench.torque
+                (hand if topic == "/hex/hand/wrench" else desired)[k] = (f.x, f.y, f.z, t.x, t.y, t.z)
+        keys = [k for k in sorted(desired) if k in hand and k in odom and HOLD[0] <= k * 1e-9 <= HOLD[1]]
+        print("  bag: %d hand/wrench, %d haptic/wrench_desired; %d stamps with both in [%.0f, %.0f] s" %
+              (len(hand), len(desired), len(keys), HOLD[0], HOLD[1]))
+        self.assertGreater(len(keys), 400, "too few stamps with both wrenches in the hold window")
+        self.assertEqual(len(keys), h["states"])
+        felt = [sum(hand[k][i] for k in keys) / len(keys) for i in range(6)]
+        want = [sum(desired[k][i] for k in keys) / len(keys) for i in range(6)]
+        F_d, M_d = norm(want[:3]), norm(want[3:])
+        budget_f, budget_m = 0.10 * F_d, 0.10 * max(M_d, norm(HANDLE) * F_d)
+        print("  requirement: every component within 10 %% of the desired force/couple: +-%.4f N (|F_d| %.4f N), "
+              "+-%.5f N m" % (budget_f, F_d, budget_m))
+        for i, n in enumerate(NAMES):
+            c = h["components"][n]
+            err = felt[i] - want[i]
+            budget = budget_f if i < 3 else budget_m
+            print("  %s: recomputed felt %+.5f desired %+.5f error %+.5f (%.0f %% of the budget); report felt %+.5f "
+                  "desired %+.5f error %+.5f, %s" % (n, felt[i], want[i], err, 100 * abs(err) / budget, c["felt"],
+                                                      c["desired"], c["error"], "within" if c["within"] else "OUTSIDE"))
+            self.assertTrue(c["rendered"], "%s: the hexarotor renders all six" % n)
+            self.assertAlmostEqual(c["felt"], felt[i], delta=1e-9)
+            self.assertAlmostEqual(c["desired"], want[i], delta=1e-9)
+            self.assertAlmostEqual(c["budget"], budget, delta=1e-9)
+            self.assertLessEqual(abs(err), budget, "%s: error %.4f beyond its 10 %% budget %.4f" % (n, err, budget))
+            self.assertTrue(c["within"])
+        print("  f_x felt %.4f N, asserted %.3f N +- 2 %% (measured in the haptic rostest)" % (felt[0], FX_FELT))
+        self.assertLess(abs(felt[0] - FX_FELT), 0.02 * abs(FX_FELT))
+        s = h["stability"]
+        print("  stability: %s" % s)
+        self.assertTrue(s["stable"])
+        self.assertLess(s["max_tilt_rendering_rad"], 0.3)
+        self.assertTrue(s["at_rest"])
+
+        # --- the products: bag, CSV, plots ----------------------------------------------------
+        files = [report["bag"], report["csv"]] + report["figures"]
+        print("  files: %s" % files)
+        self.assertIn(stem + "_haptic.png", report["figures"])
+        for suffix in (".png", "_rotors.png", "_wrench.png"):
+            self.assertIn(stem + suffix, report["figures"])
+        for f in files:
+            self.assertTrue(os.path.exists(f), "%s missing" % f)
+
+
+if __name__ == "__main__":
+    rospy.init_node("haptic_report_test")
+    rostest.rosrun("aerial_phri", "haptic_report_test", HapticReportTest)
