@@ -25,6 +25,8 @@
   <include file="$(find aerial_phri)/launch/include/validate_args.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="rotors" value="$(arg rotors)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="require_ns" value="true"/>
     <arg name="booleans" value="lockstep=$(arg lockstep) noise=$(arg noise) state_publisher=$(arg state_publisher)"/>
     <arg name="positive" value="control_rate=$(arg control_rate) physics_rate=$(arg physics_rate)"/>
   </include>
