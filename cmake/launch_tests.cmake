@@ -8,7 +8,8 @@ if(CATKIN_ENABLE_TESTING)
   set(LAUNCH_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/launch)
   set(LAUNCH_ARG_CASES bad_vehicle_sim bad_vehicle_push bad_vehicle_interaction bad_law
       quad_fully_actuated_law hex_quadrotor_law bad_rotors bad_observer bad_timeline bad_boolean
-      bad_number bad_transport bad_quad_slot bad_executor inline_realtime bad_realtime bad_real_time_factor)
+      bad_number bad_transport bad_quad_slot bad_executor inline_realtime bad_realtime bad_real_time_factor
+      bad_ns_absolute bad_ns_name bad_ns_haptic bad_session)
   foreach(case ${LAUNCH_ARG_CASES})
     add_test(NAME launch_args_${case}
       COMMAND ${CATKIN_ENV} /usr/bin/python3 ${LAUNCH_TEST_DIR}/launch_args_test.py ${case})
@@ -18,6 +19,13 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${CATKIN_ENV} /usr/bin/python3 ${LAUNCH_TEST_DIR}/launch_args_test.py lists ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME launch_args_defaults
     COMMAND ${CATKIN_ENV} /usr/bin/python3 ${LAUNCH_TEST_DIR}/launch_args_test.py defaults ${CMAKE_CURRENT_SOURCE_DIR})
+  # scripts/run_scenario.sh (a failed scenario prints roslaunch's error; a good one ends quietly)
+  # and scripts/screenshot_rviz.sh's output path (test/ros/launch/scripts_test.py)
+  foreach(case run_scenario_error run_scenario_clean screenshot_paths)
+    add_test(NAME launch_scripts_${case}
+      COMMAND ${CATKIN_ENV} /usr/bin/python3 ${LAUNCH_TEST_DIR}/scripts_test.py ${case} ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(launch_scripts_${case} PROPERTIES TIMEOUT 400)
+  endforeach()
   add_test(NAME launch_rviz_configs
     COMMAND ${CATKIN_ENV} bash ${LAUNCH_TEST_DIR}/rviz_configs_test.sh ${CMAKE_CURRENT_SOURCE_DIR} 8)
   set_tests_properties(launch_rviz_configs PROPERTIES TIMEOUT 180)

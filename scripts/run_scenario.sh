@@ -18,8 +18,10 @@ start=$(date +%s)
 port=$(( 20000 + RANDOM % 20000 ))
 export ROS_MASTER_URI="http://localhost:${port}"
 rc=0
-timeout --signal=INT 900 roslaunch -p "$port" --screen aerial_phri "${scenario}.launch" \
-  output_dir:="$out" "$@" > "$log" 2>&1 || rc=$?
+# The launch file by its path (rospack's first aerial_phri): `roslaunch PKG FILE` refuses a package
+# found twice (a source tree and an install space on the path).
+file="$(rospack find aerial_phri)/launch/${scenario}.launch"
+timeout --signal=INT 900 roslaunch -p "$port" --screen "$file" output_dir:="$out" "$@" > "$log" 2>&1 || rc=$?
 # The report's own lines: its "=== " headers and the indented lines after them (down to its
 # "plot:" lines), skipping any log line of another node in between.
 awk '/^=== /{on=1} on && (/^=== / || /^  /){print}' "$log"

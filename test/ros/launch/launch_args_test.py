@@ -55,6 +55,14 @@ CASES = {
     "bad_transport": ("mavlink_bridge.launch", ["transport:=tcp"], "transport:=tcp is not valid; valid: udp | serial"),
     "bad_executor": ("flight.launch", ["executor:=fast"], "executor:=fast is not valid; valid: inline | threads"),
     "inline_realtime": ("flight.launch", ["realtime:=free", "executor:=inline"], "executor:=inline needs lockstep"),
+    "bad_ns_absolute": ("interaction.launch", ["ns:=/hex2"],
+                        "ns:=/hex2 must be relative (no leading /): a launch puts its vehicle under the namespace it "
+                        "runs in (ROS_NAMESPACE, default /); use ns:=hex2"),
+    "bad_ns_name": ("flight.launch", ["ns:=hex-2"],
+                    "ns:=hex-2 is not a valid vehicle namespace: one ROS name of letters, digits and _, starting "
+                    "with a letter"),
+    "bad_ns_haptic": ("haptic.launch", ["ns:=2hex"], "ns:=2hex is not a valid vehicle namespace"),
+    "bad_session": ("hover_and_reorient.launch", ["session:=shared"], "session:=shared is not valid; valid: master"),
     "bad_quad_slot": ("quad_vs_hex.launch", ["quad:=hexarotor_tilted"],
                       "quad:=hexarotor_tilted is not a quadrotor; valid: crazyflie_x | crazyflie_plus"),
 }
