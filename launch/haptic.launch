@@ -128,7 +128,7 @@
         haptic_environment: virtual_environment/virtual_environment, haptic_handle_point: $(arg handle_point)}"/>
     <!-- The report's haptic part: the hand script (its hold window) and the handle point. -->
     <arg name="report_params_file" value="$(arg environment_file)"/>
-    <arg name="report_params" value="{haptic: {handle_point: $(arg handle_point), virtual_environment: $(arg virtual_environment)}}"/>
+    <arg name="report_params" value="{haptic: {handle_point: $(arg handle_point), virtual_environment: $(arg virtual_environment), hand: $(arg hand)}}"/>
   </include>
 
   <!-- An own session's sim time: these nodes follow <ns>/clock too (flight.launch's remappings do

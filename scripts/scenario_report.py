@@ -149,7 +149,8 @@ def summarize(run, settle, pushes, title, stiffness, mode):
 def haptic_section(bag, ns, haptic, duration, out_dir, name, title):
     """Prints the haptic figures of one vehicle (scripts/haptic_report.py); returns them and the
     manifest entry of <name>_haptic.png (None without matplotlib)."""
-    script = rospy.get_param("~hand_script", {}) or {}
+    # A scripted hand lets go at its release_time; a person's (hand:=interactive) holds to the end.
+    script = (rospy.get_param("~hand_script", {}) or {}) if haptic.get("hand", "scripted") == "scripted" else {}
     haptic_start = float(rospy.get_param("~haptic/haptic_start", rospy.get_param(ns + "/controller/haptic_start", 6.0)))
     release = float(script.get("release_time", duration))
     release = min(release, duration)

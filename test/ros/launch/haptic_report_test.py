@@ -12,23 +12,63 @@ window [11, 12] s (the last second before the hand lets go at 12 s):
   - every component within its budget: a force component within 10 % of |F_desired|, a couple
     component within 10 % of max(|M_desired|, |P| |F_desired|), P the handle point;
   - the report says stable (no growing ripple, tilt < 0.3 rad, at rest after the release);
-  - the bag, the CSV and the plots (tracking, rotors, wrench and the haptic figure) exist."""
+  - the bag, the CSV and the plots (tracking, rotors, wrench and the haptic figure) exist.
+
+~hand: interactive (haptic_interactive.test: hand:=interactive, paced lockstep at real-time factor
+1, report:=true duration:=16): this test is the person: from 6.5 s of sim time it publishes
+hand/pose at 50 Hz of wall time, stamp zero, at (0.125, 0, 0.9) m, as docs/haptics.md's
+`rostopic pub -r 50` does; the hold window is the run's last second [15, 16] s; the same checks
+(the interactive hand holds within the same 10 % per-component budget), no release.""""
 import json
 import math
 import os
+import threading
 import time
 import unittest
 
 import rosbag
 import rospy
 import rostest
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
 
 NAMES = ("f_x", "f_y", "f_z", "m_x", "m_y", "m_z")
-HOLD = (11.0, 12.0)
 HANDLE = (0.0, 0.0, -0.10)
-# Asserted beside the requirement: the measured f_x (docs/haptics.md: -3.172 N felt vs -3.120 N
-# desired in the haptic rostest over the same window) within 2 % of it.
-FX_FELT = -3.172
+# ~hand: hold window (s), and the felt f_x asserted beside the requirement: measured, within 2 %
+# (scripted: docs/haptics.md's -3.172 N felt vs -3.120 N desired in the haptic rostest over the
+# same window).
+CASES = {"scripted": dict(hold=(11.0, 12.0), fx_felt=-3.172),
+         "interactive": dict(hold=(15.0, 16.0), fx_felt=None)}
+HAND_AT = (0.125, 0.0, 0.9)  # m, world: 2.5 cm behind the wall plane x = 0.10 m
+HAND_FROM = 6.5  # s sim
+
+
+class Person(object):
+    """Publishes hand/pose as `rostopic pub -r 50` would (wall rate, stamp zero) once the run's
+    odometry is past HAND_FROM."""
+
+    def __init__(self):
+        self.t = 0.0
+        self.pub = rospy.Publisher("/hex/hand/pose", PoseStamped, queue_size=10)
+        rospy.Subscriber("/hex/odometry", Odometry, self.on_odom, queue_size=1)
+        self.thread = threading.Thread(target=self.loop, daemon=True)
+        self.thread.start()
+
+    def on_odom(self, m):
+        self.t = m.header.stamp.to_sec()
+
+    def loop(self):
+        m = PoseStamped()
+        m.header.frame_id = "world"
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = HAND_AT
+        m.pose.orientation.w = 1.0
+        while not rospy.is_shutdown():
+            if self.t >= HAND_FROM:
+                try:
+                    self.pub.publish(m)
+                except rospy.ROSException:
+                    return
+            time.sleep(0.02)
 
 
 def norm(v):
@@ -37,6 +77,10 @@ def norm(v):
 
 class HapticReportTest(unittest.TestCase):
     def test_report(self):
+        hand_mode = rospy.get_param("~hand", "scripted")
+        HOLD, FX_FELT = CASES[hand_mode]["hold"], CASES[hand_mode]["fx_felt"]
+        if hand_mode == "interactive":
+            Person()
         out_dir = rospy.get_param("~output_dir")
         stem = os.path.join(out_dir, "hex_haptic_wall_feedback_linearization")
         deadline = time.time() + 400
@@ -48,7 +92,7 @@ class HapticReportTest(unittest.TestCase):
         h = report.get("haptic")
         self.assertIsNotNone(h, "the report has no haptic section")
         self.assertNotIn("error", h, h.get("error"))
-        print("\n=== haptic report (launch/haptic.launch, hexarotor, wall) ===")
+        print("\n=== haptic report (launch/haptic.launch, hexarotor, wall, hand %s) ===" % hand_mode)
         print("  report window %s s, frame %s, %d states" % (h["window_s"], h["frame"], h["states"]))
         self.assertEqual(h["frame"], "world")
         self.assertAlmostEqual(h["window_s"][0], HOLD[0], places=9)
@@ -90,13 +134,15 @@ class HapticReportTest(unittest.TestCase):
             self.assertAlmostEqual(c["budget"], budget, delta=1e-9)
             self.assertLessEqual(abs(err), budget, "%s: error %.4f beyond its 10 %% budget %.4f" % (n, err, budget))
             self.assertTrue(c["within"])
-        print("  f_x felt %.4f N, asserted %.3f N +- 2 %% (measured in the haptic rostest)" % (felt[0], FX_FELT))
-        self.assertLess(abs(felt[0] - FX_FELT), 0.02 * abs(FX_FELT))
+        if FX_FELT is not None:
+            print("  f_x felt %.4f N, asserted %.3f N +- 2 %% (measured in the haptic rostest)" % (felt[0], FX_FELT))
+            self.assertLess(abs(felt[0] - FX_FELT), 0.02 * abs(FX_FELT))
         s = h["stability"]
         print("  stability: %s" % s)
         self.assertTrue(s["stable"])
         self.assertLess(s["max_tilt_rendering_rad"], 0.3)
-        self.assertTrue(s["at_rest"])
+        if hand_mode == "scripted":
+            self.assertTrue(s["at_rest"])
 
         # --- the products: bag, CSV, plots ----------------------------------------------------
         files = [report["bag"], report["csv"]] + report["figures"]
