@@ -18,7 +18,7 @@ window [11, 12] s (the last second before the hand lets go at 12 s):
 1, report:=true duration:=16): this test is the person: from 6.5 s of sim time it publishes
 hand/pose at 50 Hz of wall time, stamp zero, at (0.125, 0, 0.9) m, as docs/haptics.md's
 `rostopic pub -r 50` does; the hold window is the run's last second [15, 16] s; the same checks
-(the interactive hand holds within the same 10 % per-component budget), no release.""""
+(the interactive hand holds within the same 10 % per-component budget), no release."""
 import json
 import math
 import os
