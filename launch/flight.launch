@@ -41,7 +41,7 @@
   <!-- Sessions (docs/launch_files.md "Sessions"): master = the only session on its master (nodes
        /sim, /<manager>, /report at the launch's namespace; sim time on /clock; /sim/* statistics),
        as every tool expects; own = a session of its own, everything under the vehicle namespace
-       (<ns>/<manager>, <ns>/report, sim time on <ns>/clock, <ns>/sim/*; the simulator is <ns>_sim),
+       (<ns>/report, sim time on <ns>/clock, <ns>/sim/*; the manager <ns>_<manager>, the simulator <ns>_sim),
        so several sessions share one master, each in its own world and sim time. -->
   <arg name="session" default="master" doc="master | own"/>
   <arg name="own_session" value="$(eval session == 'own')"/>
@@ -50,7 +50,11 @@
   <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
   <arg name="ns_full" value="$(arg root)$(arg ns)"/>
   <arg name="session_ns" value="$(eval ns if own_session else root)"/>
-  <arg name="manager_full" value="$(eval root + (ns + '/' if own_session else '') + manager)"/>
+  <!-- The manager and the simulator sit at the launch's namespace, an own session's named after it
+       (<ns>_<manager>, <ns>_sim): a nodelet's topics are relative to its manager's namespace when
+       the nodelet itself is at the top of it, and the simulator's vehicle topics are <ns>/... . -->
+  <arg name="manager_name" value="$(eval ns + '_' + manager if own_session else manager)"/>
+  <arg name="manager_full" value="$(arg root)$(arg manager_name)"/>
   <arg name="sim_name" value="$(eval ns + '_sim' if own_session else 'sim')"/>
   <arg name="realtime_priority" default="0" doc="controller: SCHED_FIFO priority of its callback thread, 0 off"/>
   <arg name="lock_memory" default="false" doc="controller: mlockall"/>
@@ -131,7 +135,7 @@
   <remap if="$(arg own_session)" from="/sim/rejected_messages" to="$(arg ns_full)/sim/rejected_messages"/>
   <remap if="$(arg own_session)" from="/sim/rejected_messages/by_topic" to="$(arg ns_full)/sim/rejected_messages/by_topic"/>
 
-  <node ns="$(arg session_ns)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
+  <node pkg="nodelet" type="nodelet" name="$(arg manager_name)" args="manager" output="screen" clear_params="true">
     <!-- The trajectory player blocks in a service call to the controller (takeoff, land): the
          manager needs more threads than nodelets that may block. -->
     <param name="num_worker_threads" value="4"/>

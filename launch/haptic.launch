@@ -84,7 +84,7 @@
   <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
   <arg name="own_session" value="$(eval session == 'own')"/>
   <arg name="ns_full" value="$(arg root)$(arg vehicle_ns)"/>
-  <arg name="manager_full" value="$(eval root + (vehicle_ns + '/' if own_session else '') + manager)"/>
+  <arg name="manager_full" value="$(eval root + (vehicle_ns + '_' if own_session else '') + manager)"/>
   <!-- Only the environment nodelet (in this manager) may ask for a wrench. -->
   <arg name="haptic_source" value="$(eval manager_full if virtual_environment else '')"/>
   <arg name="ve_participant" if="$(arg virtual_environment)"

@@ -11,7 +11,9 @@
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"
           clear_params="true">
       <!-- Debian's robot_state_publisher (1.15.2) prefixes with tf_prefix (frame_prefix is ROS 2) -->
-      <param name="tf_prefix" value="$(arg ns)"/>
+      <!-- the vehicle's full namespace without its leading / (ROS_NAMESPACE=lab: lab/hex), as the
+           simulator names <ns>/base_link -->
+      <param name="tf_prefix" value="$(eval '/'.join([p for p in (optenv('ROS_NAMESPACE', '') + '/' + ns).split('/') if p]))"/>
       <param name="publish_frequency" value="30.0"/>
     </node>
     <node pkg="aerial_phri" type="rviz_helper.py" name="rviz_helper" clear_params="true"

@@ -60,9 +60,11 @@ void MultirotorSim::setupIo() {
     VehicleIo& io = io_[i];
     const sim::SimVehicleConfig& c = configs_[i];
     io.name = c.name;
-    io.frame = c.name + "/base_link";
     io.commands = sim::RotorCommandQueue(static_cast<size_t>(max_queued_commands_), command_timeout_ns_);
     ros::NodeHandle vnh(nh_, c.name);
+    // <ns>/base_link of the resolved vehicle namespace (without its leading /), as the controller and
+    // the observer derive theirs: under ROS_NAMESPACE=lab the vehicle hex is lab/hex/base_link.
+    io.frame = vnh.getNamespace().substr(vnh.getNamespace().find_first_not_of('/')) + "/base_link";
     io.odom = LockstepPublisher<nav_msgs::Odometry>(vnh, "odometry", 10);
     io.imu = LockstepPublisher<sensor_msgs::Imu>(vnh, "imu", 10);
     io.measured = LockstepPublisher<aerial_phri::RotorSpeeds>(vnh, "motor_speed/measured", 10);

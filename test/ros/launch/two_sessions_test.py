@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Two sessions on one master (docs/launch_files.md "Sessions"): this rostest's launch runs
-`interaction.launch ns:=hexA realtime:=false`; the test starts a second, separate
-`roslaunch interaction.launch ns:=hexB realtime:=false` on the same master with
+`interaction.launch ns:=hexA` with its defaults (paced lockstep at real-time factor 1); the test
+starts a second, separate `roslaunch interaction.launch ns:=hexB` on the same master with
 ROS_NAMESPACE=lab (so the second session is /lab/hexB: ROS_NAMESPACE is honoured too). Each is a
 session of its own (session:=own, the default when ns is given): its own simulator (a world of its
 own), its own sim time on <session>/clock, its own /sim statistics under <session>/sim/.
@@ -63,14 +63,17 @@ def launch_path(name):
 class TwoSessionsTest(unittest.TestCase):
     def test_two_sessions(self):
         env = dict(os.environ, ROS_NAMESPACE="lab")
-        cmd = ["roslaunch", launch_path("interaction.launch"), "ns:=hexB", "realtime:=false"]
+        cmd = ["roslaunch", launch_path("interaction.launch"), "ns:=hexB"]
         print("second session: ROS_NAMESPACE=lab " + " ".join(cmd))
         log = open(os.path.join(os.environ.get("ROS_HOME", "/tmp"), "two_sessions_hexB.log"), "w")
         second = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         try:
             self.check(second)
         finally:
-            os.killpg(second.pid, signal.SIGINT)
+            try:
+                os.killpg(second.pid, signal.SIGINT)
+            except ProcessLookupError:
+                pass
             try:
                 second.wait(timeout=30)
             except subprocess.TimeoutExpired:
@@ -95,8 +98,8 @@ class TwoSessionsTest(unittest.TestCase):
         for k, s in sessions.items():
             clock_pubs = pubs.get(s.full + "/clock", [])
             print("  %s/clock publishers: %s" % (s.full, clock_pubs))
-            self.assertEqual(clock_pubs, [s.full + "/flight_manager"])
-            sim = os.path.dirname(s.full) .rstrip("/") + "/" + k + "_sim"
+            self.assertEqual(clock_pubs, [s.full + "_flight_manager"])
+            sim = s.full + "_sim"
             self.assertIn(sim, nodes, "the simulator node %s is not up" % sim)
             with s.lock:
                 win = [p for t, p in s.odom.items() if HOVER_FROM <= t <= HOVER_TO]
