@@ -17,7 +17,10 @@
      noise, recorder (a test's Python recorder answers recorder/ack), virtual_environment (false:
      no virtual_environment node; someone else publishes haptic/wrench_desired, not awaited),
      rviz (true: rviz with rviz/haptic.rviz for the hexarotor, rviz/quad.rviz for the Crazyflie;
-     the hand, its force and the virtual walls drawn by scripts/haptic_markers.py). -->
+     the hand, its force and the virtual walls drawn by scripts/haptic_markers.py), report (default
+     with the scripted hand: bag, felt vs desired per component, plots; ends the launch at
+     duration), duration (17 s), output_dir, executor, stats_file, ns / session / manager
+     (docs/launch_files.md "Sessions"). Built on flight.launch, as every scenario. -->
 <launch>
   <arg name="vehicle" default="hexarotor_tilted" doc="hexarotor_tilted | crazyflie_x"/>
   <!-- Bad values stop roslaunch with the valid ones listed (the pattern of include/validate_args.launch). -->

@@ -14,8 +14,9 @@ feel if the lever torque were not rendered). Only the components the vehicle ren
 defined (world otherwise).
 
 Stability: over the hold window, the felt force's ripple (standard deviation per component) and
-whether it grows (the RMS deviation from the window's mean over its second half, against its
-first half: growing when above 1.5 x + 5 mN); the largest tilt while rendering; after the release
+whether it grows (the standard deviation over the window's second half, each half about its own
+mean so that a slow drift is not counted, against the first half's: growing when above 1.5 x +
+max(5 mN, 1 % of |F_d|), couples max(0.5 mN m, 1 % of the couple budget's base)); the largest tilt while rendering; after the release
 (when the run goes on for it) the largest displacement from the release point and the mean speed
 over the run's last second (at rest below 0.05 m/s)."""
 import math
@@ -57,6 +58,13 @@ def read(bag_path, ns):
 
 def _norm(v):
     return math.sqrt(sum(a * a for a in v))
+
+
+def _std(xs):
+    if not xs:
+        return 0.0
+    m = sum(xs) / len(xs)
+    return math.sqrt(sum((x - m) ** 2 for x in xs) / len(xs))
 
 
 def _tilt(q):
@@ -107,15 +115,15 @@ def figures(data, window, handle_point, haptic_start, release, end):
     for i, name in enumerate(NAMES):
         series = [a[i] for a, _ in pairs]
         ripple = math.sqrt(sum((x - f_mean[i]) ** 2 for x in series) / n)
-        first = math.sqrt(sum((x - f_mean[i]) ** 2 for x in series[:half]) / max(half, 1))
-        second = math.sqrt(sum((x - f_mean[i]) ** 2 for x in series[half:]) / max(n - half, 1))
+        first, second = _std(series[:half]), _std(series[half:])  # each about its own mean: a drift is no growth
         budget = budget_f if i < 3 else budget_m
+        floor = max(0.005 if i < 3 else 0.0005, 0.1 * budget)  # noise floor: 1 % of |F_d| (|M_d|)
         err = f_mean[i] - d_mean[i]
         comps[name] = dict(rendered=rendered[i], felt=f_mean[i], desired=d_mean[i], error=err, budget=budget,
                            share_of_budget=abs(err) / budget if budget > 0 else 0.0,
                            within=(abs(err) <= budget) if rendered[i] else None,
                            ripple=ripple, ripple_first_half=first, ripple_second_half=second,
-                           growing=second > 1.5 * first + (0.005 if i < 3 else 0.0005))
+                           growing=second > 1.5 * first + floor)
     out.update(components=comps, desired_force_norm=F_d, desired_couple_norm=M_d, budget_force=budget_f,
                budget_couple=budget_m, foreign_frames=foreign,
                within_budget=all(c["within"] for c in comps.values() if c["rendered"]))

@@ -16,8 +16,9 @@ window [11, 12] s (the last second before the hand lets go at 12 s):
 
 ~hand: interactive (haptic_interactive.test: hand:=interactive, paced lockstep at real-time factor
 1, report:=true duration:=16): this test is the person: from 6.5 s of sim time it publishes
-hand/pose at 50 Hz of wall time, stamp zero, at (0.125, 0, 0.9) m, as docs/haptics.md's
-`rostopic pub -r 50` does; the hold window is the run's last second [15, 16] s; the same checks
+hand/pose at 50 Hz of wall time, stamp zero (as `rostopic pub -r 50` does), taking the handle where
+it is and moving it smoothly over 2 s to (0.125, 0, 0.9) m, 2.5 cm behind the wall; the hold window
+is the run's last second [15, 16] s; the same checks
 (the interactive hand holds within the same 10 % per-component budget), no release."""
 import json
 import math
@@ -41,29 +42,44 @@ CASES = {"scripted": dict(hold=(11.0, 12.0), fx_felt=-3.172),
          "interactive": dict(hold=(15.0, 16.0), fx_felt=None)}
 HAND_AT = (0.125, 0.0, 0.9)  # m, world: 2.5 cm behind the wall plane x = 0.10 m
 HAND_FROM = 6.5  # s sim
+HAND_MOVE = 2.0  # s sim (paced: about as much wall time)
 
 
 class Person(object):
-    """Publishes hand/pose as `rostopic pub -r 50` would (wall rate, stamp zero) once the run's
-    odometry is past HAND_FROM."""
+    """A person's hand, as a tool publishing hand/pose at 50 Hz of wall time with stamp zero (applied
+    on arrival: no lockstep participant): at HAND_FROM s of sim time it takes the handle where it
+    is (p + R P from the odometry) and moves it smoothly (cosine) to HAND_AT over HAND_MOVE s, then
+    holds it there. (A jump straight to HAND_AT, 12.5 cm in one message, is read by the controller
+    as the hand letting go: docs/haptics.md.)"""
 
     def __init__(self):
-        self.t = 0.0
+        self.t, self.handle, self.grab = 0.0, None, None
         self.pub = rospy.Publisher("/hex/hand/pose", PoseStamped, queue_size=10)
         rospy.Subscriber("/hex/odometry", Odometry, self.on_odom, queue_size=1)
         self.thread = threading.Thread(target=self.loop, daemon=True)
         self.thread.start()
 
     def on_odom(self, m):
+        p, q = m.pose.pose.position, m.pose.pose.orientation
+        x, y, z, w = q.x, q.y, q.z, q.w
+        # R P for P = (0, 0, pz): the third column of R times pz
+        pz = HANDLE[2]
+        r = (2 * (x * z + w * y) * pz, 2 * (y * z - w * x) * pz, (1 - 2 * (x * x + y * y)) * pz)
+        self.handle = (p.x + r[0], p.y + r[1], p.z + r[2])
         self.t = m.header.stamp.to_sec()
 
     def loop(self):
         m = PoseStamped()
         m.header.frame_id = "world"
-        m.pose.position.x, m.pose.position.y, m.pose.position.z = HAND_AT
         m.pose.orientation.w = 1.0
         while not rospy.is_shutdown():
-            if self.t >= HAND_FROM:
+            if self.t >= HAND_FROM and self.handle is not None:
+                if self.grab is None:
+                    self.grab = self.handle
+                s = min(1.0, (self.t - HAND_FROM) / HAND_MOVE)
+                s = 0.5 - 0.5 * math.cos(math.pi * s)
+                m.pose.position.x, m.pose.position.y, m.pose.position.z = [
+                    a + s * (b - a) for a, b in zip(self.grab, HAND_AT)]
                 try:
                     self.pub.publish(m)
                 except rospy.ROSException:

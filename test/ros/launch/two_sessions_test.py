@@ -11,7 +11,9 @@ master both fly"): both vehicles take off and hover at the timeline's (0, 0, 1) 
 mean position error over [HOVER_FROM, HOVER_TO] s of each session's sim time (ASSERT: the measured
 figure plus a margin); the global /clock has no publisher (nobody's sim time is mixed into the
 other's); each session's lockstep timeout counter is 0; the node names of the two do not clash
-(both managers and both simulators are up to the end)."""
+(both managers and both simulators are up to the end). And the two runs are the same run: both
+worlds start alike with the same noise seed and lockstep is deterministic, so their odometry at
+equal stamps is identical (0 m apart) unless one session's clock or messages reach the other."""
 import math
 import os
 import signal
@@ -29,7 +31,8 @@ from std_msgs.msg import UInt64
 HOVER_FROM, HOVER_TO = 10.0, 20.0
 TARGET = (0.0, 0.0, 1.0)
 # Asserted: the measured mean hover error (this commit, lockstep, default noise) plus a margin.
-ASSERT_HOVER_ERROR = 0.010  # m; measured: see the printed figures (a few mm)
+ASSERT_HOVER_ERROR = 0.001  # m; measured 0.03 mm (mean position vs the target) in both sessions
+ASSERT_HOVER_MAX = 0.008  # m; measured 4.18 mm (largest distance from the target, sensor noise and all)
 SESSIONS = {"hexA": "/hexA", "hexB": "/lab/hexB"}
 
 
@@ -112,7 +115,16 @@ class TwoSessionsTest(unittest.TestCase):
                   (s.full, HOVER_FROM, HOVER_TO, len(win), mean[0], mean[1], mean[2], 1000 * err,
                    1000 * ASSERT_HOVER_ERROR, 1000 * worst, s.timeouts))
             self.assertLess(err, ASSERT_HOVER_ERROR)
+            self.assertLess(worst, ASSERT_HOVER_MAX)
             self.assertEqual(s.timeouts, 0)
+        a, b = sessions["hexA"], sessions["hexB"]
+        with a.lock, b.lock:
+            common = [t for t in a.odom if t in b.odom and t <= HOVER_TO]
+            apart = max(math.dist(a.odom[t], b.odom[t]) for t in common) if common else float("nan")
+        print("  the two runs at %d equal stamps up to %.0f s: %.3g m apart at most (requirement: 0, the same run)" %
+              (len(common), HOVER_TO, apart))
+        self.assertGreater(len(common), 5000)
+        self.assertEqual(apart, 0.0)
 
 
 if __name__ == "__main__":
