@@ -37,7 +37,25 @@
   <arg name="real_time_factor" default="1.0" doc="paced: target sim seconds per wall second"/>
   <arg name="lockstep" default="$(eval str(realtime).lower() != 'free')"/>
   <arg name="paced" value="$(eval str(lockstep).lower() in ['true', '1'] and str(realtime).lower() in ['true', '1', 'paced'])"/>
-  <arg name="manager" default="flight_manager"/>
+  <arg name="manager" default="flight_manager" doc="the nodelet manager's name (in the session's namespace)"/>
+  <!-- Sessions (docs/launch_files.md "Sessions"): master = the only session on its master (nodes
+       /sim, /<manager>, /report at the launch's namespace; sim time on /clock; /sim/* statistics),
+       as every tool expects; own = a session of its own, everything under the vehicle namespace
+       (<ns>/report, sim time on <ns>/clock, <ns>/sim/*; the manager <ns>_<manager>, the simulator <ns>_sim),
+       so several sessions share one master, each in its own world and sim time. -->
+  <arg name="session" default="master" doc="master | own"/>
+  <arg name="own_session" value="$(eval session == 'own')"/>
+  <!-- The namespace this launch runs in (ROS_NAMESPACE, default /), ending in /: names are
+       relative to it; the full names below are what participants and loaders compare. -->
+  <arg name="root" value="$(eval '/' + '/'.join([p for p in optenv('ROS_NAMESPACE', '').split('/') if p] + ['']))"/>
+  <arg name="ns_full" value="$(arg root)$(arg ns)"/>
+  <arg name="session_ns" value="$(eval ns if own_session else root)"/>
+  <!-- The manager and the simulator sit at the launch's namespace, an own session's named after it
+       (<ns>_<manager>, <ns>_sim): a nodelet's topics are relative to its manager's namespace when
+       the nodelet itself is at the top of it, and the simulator's vehicle topics are <ns>/... . -->
+  <arg name="manager_name" value="$(eval ns + '_' + manager if own_session else manager)"/>
+  <arg name="manager_full" value="$(arg root)$(arg manager_name)"/>
+  <arg name="sim_name" value="$(eval ns + '_sim' if own_session else 'sim')"/>
   <arg name="realtime_priority" default="0" doc="controller: SCHED_FIFO priority of its callback thread, 0 off"/>
   <arg name="lock_memory" default="false" doc="controller: mlockall"/>
   <!-- docs/executor.md: inline = the simulator's thread runs the manager's participants; empty = inline in lockstep, threads in real time -->
@@ -55,6 +73,16 @@
   <arg name="estimate_topic" default="wrench/estimate" doc="the wrench estimate the admittance reads (and disturbance feedback, unless it is the observer's: then its untared twin)"/>
   <!-- rviz:=true: watch it (rviz/<rviz_config>.rviz; robot_state_publisher spins the rotors). -->
   <arg name="rviz" default="false"/>
+  <!-- For scenarios built on this one (haptic.launch): extra YAML for the controller's private
+       parameters, for the simulator's vehicle entry (e.g. its hand grip), extra lockstep
+       participants (", {name: ..., topic: ..., node: ..., required: false}"), the report's title,
+       extra parameters (YAML) and a parameter file for the report. -->
+  <arg name="controller_params" default="{}"/>
+  <arg name="sim_vehicle_params" default=""/>
+  <arg name="extra_participants" default=""/>
+  <arg name="title" default="$(arg timeline)_$(arg law)"/>
+  <arg name="report_params" default="{}"/>
+  <arg name="report_params_file" default=""/>
   <arg name="rviz_config" default="$(eval 'quad' if vehicle.startswith('crazyflie') else 'hex')"/>
 
   <!-- Every argument with a fixed set of values is checked here, before any node starts: a bad
@@ -64,6 +92,9 @@
     <arg name="law" value="$(arg law)"/>
     <arg name="observer" value="$(arg observer)"/>
     <arg name="executor" value="$(arg executor)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="require_ns" value="true"/>
+    <arg name="session" value="$(arg session)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -82,10 +113,10 @@
   <!-- Lockstep participants: the controller and the trajectory are required (a missing answer
        stops the run), the observer and the admittance optional (dropped with a warning). -->
   <arg name="observer_participant" if="$(arg use_observer)"
-       value=", {name: observer, topic: wrench/estimate, node: /$(arg manager), required: false}"/>
+       value=", {name: observer, topic: wrench/estimate, node: $(arg manager_full), required: false}"/>
   <arg name="observer_participant" unless="$(arg use_observer)" value=""/>
   <arg name="admittance_participant" if="$(arg admittance)"
-       value=", {name: admittance, topic: reference, node: /$(arg manager), required: false}"/>
+       value=", {name: admittance, topic: reference, node: $(arg manager_full), required: false}"/>
   <arg name="admittance_participant" unless="$(arg admittance)" value=""/>
   <!-- recorder:=true: a recorder answers each state on recorder/ack (any stamped message), so the
        lockstep run cannot outpace it and it loses no message. Optional participant. The report
@@ -97,14 +128,20 @@
   <arg name="recorder_participant" unless="$(arg recorder)" value=""/>
 
   <param name="/use_sim_time" value="true"/>
+  <!-- An own session's sim time and statistics: every node of it below (and the manager process,
+       whose remappings the simulator's /clock and /sim/* publishers and roscpp's clock follow). -->
+  <remap if="$(arg own_session)" from="/clock" to="$(arg ns_full)/clock"/>
+  <remap if="$(arg own_session)" from="/sim/lockstep_timeouts" to="$(arg ns_full)/sim/lockstep_timeouts"/>
+  <remap if="$(arg own_session)" from="/sim/rejected_messages" to="$(arg ns_full)/sim/rejected_messages"/>
+  <remap if="$(arg own_session)" from="/sim/rejected_messages/by_topic" to="$(arg ns_full)/sim/rejected_messages/by_topic"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" clear_params="true">
+  <node pkg="nodelet" type="nodelet" name="$(arg manager_name)" args="manager" output="screen" clear_params="true">
     <!-- The trajectory player blocks in a service call to the controller (takeoff, land): the
          manager needs more threads than nodelets that may block. -->
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="sim" args="load aerial_phri/multirotor_sim $(arg manager)"
+  <node pkg="nodelet" type="nodelet" name="$(arg sim_name)" args="load aerial_phri/multirotor_sim $(arg manager_full)"
         output="screen" required="true" clear_params="true">
     <param name="noise" value="$(arg noise)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
@@ -118,23 +155,24 @@
         - name: $(arg ns)
           urdf: $(find aerial_phri)/urdf/$(arg vehicle).urdf
           initial_position: [0.0, 0.0, 0.0]
-          participants: [{name: controller, topic: motor_speed/command, node: /$(arg manager), required: true},
-                         {name: trajectory, topic: reference/nominal, node: /$(arg manager), required: true}
-                         $(arg observer_participant) $(arg admittance_participant) $(arg recorder_participant)]
+          $(arg sim_vehicle_params)
+          participants: [{name: controller, topic: motor_speed/command, node: $(arg manager_full), required: true},
+                         {name: trajectory, topic: reference/nominal, node: $(arg manager_full), required: true}
+                         $(arg observer_participant) $(arg admittance_participant) $(arg extra_participants) $(arg recorder_participant)]
     </rosparam>
   </node>
 
   <arg name="envelope_share" default="0.8" doc="trajectory: peak demand allowed, share of the rotor envelope"/>
   <group ns="$(arg ns)">
     <node pkg="nodelet" type="nodelet" name="controller"
-          args="load aerial_phri/multirotor_controller /$(arg manager)" output="screen" required="true" clear_params="true">
+          args="load aerial_phri/multirotor_controller $(arg manager_full)" output="screen" required="true" clear_params="true">
       <param name="law" value="$(arg law)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
       <param name="model_inertia_scale" value="$(arg model_inertia_scale)"/>
       <param name="disturbance_feedback" value="$(arg disturbance_feedback)"/>
       <!-- States come only from the simulator (a nodelet of this manager): others are counted, ignored. -->
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
       <!-- Real time: the sim awaits nobody, so the controller must not wait for the reference. -->
       <param name="reference_lockstep" value="$(arg lockstep)"/>
       <param name="estimate_lockstep" value="$(arg lockstep)"/>
@@ -144,12 +182,13 @@
            lock_memory (mlockall): applied when permitted, a named warning when not. -->
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
       <param name="lock_memory" value="$(arg lock_memory)"/>
+      <rosparam subst_value="true">$(arg controller_params)</rosparam>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_$(arg law).yaml"/>
       <remap unless="$(arg admittance)" from="reference" to="reference/nominal"/>
       <remap from="wrench/estimate" to="$(arg feedback_estimate_topic)"/>
     </node>
     <node if="$(arg use_observer)" pkg="nodelet" type="nodelet" name="observer"
-          args="load aerial_phri/wrench_observer /$(arg manager)" output="screen" clear_params="true">
+          args="load aerial_phri/wrench_observer $(arg manager_full)" output="screen" clear_params="true">
       <param name="mode" value="$(arg observer)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="model_mass_scale" value="$(arg model_mass_scale)"/>
@@ -157,7 +196,7 @@
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_observer.yaml"/>
     </node>
     <node if="$(arg admittance)" pkg="nodelet" type="nodelet" name="admittance"
-          args="load aerial_phri/admittance /$(arg manager)" output="screen" clear_params="true">
+          args="load aerial_phri/admittance $(arg manager_full)" output="screen" clear_params="true">
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <rosparam command="load" file="$(find aerial_phri)/config/$(arg vehicle)_admittance.yaml"/>
       <param name="compliant" value="$(arg compliant)"/>
@@ -171,9 +210,9 @@
     <!-- The trajectory checks the timeline against the rotor envelope of the vehicle and
          stretches segments that ask for more than envelope_share of it (docs/timelines.md). -->
     <node pkg="nodelet" type="nodelet" name="trajectory"
-          args="load aerial_phri/trajectory /$(arg manager)" output="screen" required="true" clear_params="true">
+          args="load aerial_phri/trajectory $(arg manager_full)" output="screen" required="true" clear_params="true">
       <param name="timeline" value="$(arg timeline_file)"/>
-      <param name="state_source" value="/$(arg manager)"/>
+      <param name="state_source" value="$(arg manager_full)"/>
       <param name="urdf" value="$(find aerial_phri)/urdf/$(arg vehicle).urdf"/>
       <param name="envelope_share" value="$(arg envelope_share)"/>
     </node>
@@ -183,16 +222,24 @@
        <ns>/recorder, bag <output_dir>/<ns>_<title>.bag, closed at duration), then reads the bag,
        prints the figures, writes the plots and ends the launch. /usr/bin/python3: the ROS Python,
        whatever python3 comes first on PATH. output_dir relative: to the caller's directory. -->
-  <node if="$(arg report)" pkg="aerial_phri" type="scenario_report.py" name="report"
-        output="screen" required="true" launch-prefix="/usr/bin/python3" clear_params="true">
+  <!-- report_required (true): the report, when done (or failed), ends the launch quietly (its
+       ~end_launch: SIGINT to roslaunch, as Ctrl-C; not required="true", which would print a red
+       "REQUIRED process [report] has died!" after every good run); false: it only exits (a test
+       reads its files). -->
+  <arg name="report_required" default="true"/>
+  <node if="$(arg report)" ns="$(arg session_ns)" pkg="aerial_phri" type="scenario_report.py" name="report"
+        output="screen" launch-prefix="/usr/bin/python3" clear_params="true">
+    <param name="end_launch" value="$(arg report_required)"/>
     <rosparam subst_value="true">
-      namespaces: [$(arg ns)]
+      namespaces: [$(arg ns_full)]
       duration: $(arg duration)
       settle_after: $(arg settle_after)
       output_dir: $(arg output_dir)
-      title: $(arg timeline)_$(arg law)
-      manager: /$(arg manager)
+      title: $(arg title)
+      manager: $(arg manager_full)
     </rosparam>
+    <rosparam if="$(eval report_params_file != '')" command="load" file="$(arg report_params_file)"/>
+    <rosparam subst_value="true">$(arg report_params)</rosparam>
   </node>
   <!-- rviz:=true: the vehicle from its URDF, tf, true and estimated wrench, references, path. -->
   <group if="$(arg rviz)">
@@ -200,7 +247,7 @@
       <arg name="ns" value="$(arg ns)"/>
       <arg name="vehicle" value="$(arg vehicle)"/>
     </include>
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"
+    <node ns="$(arg session_ns)" pkg="rviz" type="rviz" name="rviz" args="-d $(find aerial_phri)/rviz/$(arg rviz_config).rviz"
           clear_params="true"/>
   </group>
 </launch>

@@ -13,8 +13,8 @@ run starts however fast it then goes (~await_push: true to wait for it without ~
 it reads the bag (every topic joined to the odometry by
 its header stamp, the lockstep contract; the run info, URDF, pushes and stiffness, it published
 latched on <ns>/run_info and the recorder wrote to the bag too), prints the report, writes
-<ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (mark it
-required).
+<ns>_<title>.{csv,png,_rotors.png,_wrench.png,_report.json} and ends the launch (~end_launch:
+true; the launch files set it, not `required`, so a successful run ends quietly).
 
 Parameters: ~namespaces (list, e.g. [hex]), ~duration (s, sim time), ~settle_after (s: errors
 are scored from then on), ~output_dir (relative: to the directory roslaunch was started from; the
@@ -39,6 +39,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # aerial_phri_plots next to this script
 import aerial_phri_plots as plots  # noqa: E402
+import haptic_report  # noqa: E402
 
 import rospy  # noqa: E402
 import yaml  # noqa: E402
@@ -145,6 +146,28 @@ def summarize(run, settle, pushes, title, stiffness, mode):
     return out
 
 
+def haptic_section(bag, ns, haptic, duration, out_dir, name, title):
+    """Prints the haptic figures of one vehicle (scripts/haptic_report.py); returns them and the
+    manifest entry of <name>_haptic.png (None without matplotlib)."""
+    # A scripted hand lets go at its release_time; a person's (hand:=interactive) holds to the end.
+    script = (rospy.get_param("~hand_script", {}) or {}) if haptic.get("hand", "scripted") == "scripted" else {}
+    haptic_start = float(rospy.get_param("~haptic/haptic_start", rospy.get_param(ns + "/controller/haptic_start", 6.0)))
+    release = float(script.get("release_time", duration))
+    release = min(release, duration)
+    # The hold: the last second before the hand lets go (the hand has stopped moving by then).
+    window = (max(haptic_start, release - 1.0), release)
+    handle = [float(x) for x in haptic.get("handle_point", [0.0, 0.0, 0.0])]
+    data = haptic_report.read(bag, ns)
+    h = haptic_report.figures(data, window, handle, haptic_start, release, duration)
+    haptic_report.print_figures(h)
+    try:
+        fig = haptic_report.plot(data, h, os.path.join(out_dir, name + "_haptic.png"), "%s: %s" % (ns, title),
+                                 max(0.0, haptic_start - 1.0))
+    except ImportError:
+        fig = None
+    return h, fig
+
+
 def absolute_output_dir(path):
     """A relative ~output_dir is relative to the caller's directory: roslaunch runs nodes in
     $ROS_HOME, but keeps the caller's $PWD in their environment."""
@@ -168,9 +191,14 @@ def wait_for_publisher(topic, wall_timeout):
     return False
 
 
+END_LAUNCH = [False]  # ~end_launch, read at start (the master may be gone at the end)
+
+
 def main():
     rospy.init_node("scenario_report")
-    namespaces = ["/" + ns.strip("/") for ns in rospy.get_param("~namespaces", ["hex"])]
+    END_LAUNCH[0] = bool(rospy.get_param("~end_launch", False))
+    # Relative names are relative to this node's namespace (ROS_NAMESPACE), as roslaunch resolves them.
+    namespaces = [rospy.resolve_name(str(ns)).rstrip("/") for ns in rospy.get_param("~namespaces", ["hex"])]
     duration = float(rospy.get_param("~duration", 30.0))
     settle = float(rospy.get_param("~settle_after", 10.0))
     out_dir = absolute_output_dir(rospy.get_param("~output_dir", "output"))
@@ -182,9 +210,13 @@ def main():
     mode = ""
     if rospy.has_param("~compliant"):
         mode = "admittance compliant" if rospy.get_param("~compliant") else "admittance stiff"
-    manager = rospy.get_param("~manager", "/flight_manager")
+    manager = rospy.resolve_name(rospy.get_param("~manager", "flight_manager"))
     await_push = bool(rospy.get_param("~await_push", bool(pushes)))
     wall_timeout = float(rospy.get_param("~wall_timeout", 600.0))
+    # ~haptic (haptic.launch): {handle_point: [m, body], virtual_environment: bool}; with the
+    # environment file's ~hand_script (its release_time ends the hold window) and ~haptic_start.
+    haptic = rospy.get_param("~haptic", None)
+    topics = list(plots.RECORDED_TOPICS) + (haptic_report.TOPICS if haptic else [])
     if not (math.isfinite(duration) and duration > 0):
         rospy.logfatal("scenario_report: `%s` must be > 0 s" % rospy.resolve_name("~duration"))
         sys.exit(2)
@@ -224,11 +256,15 @@ def main():
         if await_push and not wait_for_publisher(ns + "/push", 30.0):
             rospy.logwarn("scenario_report: nobody publishes %s/push after 30 s wall: recording without the "
                           "scripted pushes" % ns)
-        rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=plots.RECORDED_TOPICS, stop_after=duration))
+        rospy.set_param(ns + "/recorder", dict(bag=bags[ns], topics=topics, stop_after=duration))
         # The recorder's loader (nodelet load) lives as long as this report; the simulator, which
         # awaits every declared participant before its first step, starts once it is connected.
+        # With this node's global remappings (an own session's <ns>/clock): the loader follows the
+        # same sim time as the manager it loads into.
+        remaps = ["%s:=%s" % (k, v) for k, v in rospy.names.get_resolved_mappings().items()
+                  if k.startswith("/")]
         loaders.append(subprocess.Popen([nodelet_bin, "load", "aerial_phri/lockstep_recorder", manager,
-                                         "__name:=recorder", "__ns:=" + ns]))
+                                         "__name:=recorder", "__ns:=" + ns] + remaps))
     wall0 = time.time()
     try:  # while the run goes: the plotting libraries take a second or two to import
         import numpy  # noqa: F401
@@ -257,6 +293,11 @@ def main():
         except ImportError:
             manifest = dict(figures=[], csv=None)
             print("  (matplotlib missing: no plot)")
+        if haptic:
+            h, fig = haptic_section(done[ns], ns, haptic, duration, out_dir, name[ns], title)
+            summary["haptic"] = h
+            if fig:
+                manifest["figures"].append(fig)
         summary.update(bag=os.path.abspath(done[ns]), figures=[f["file"] for f in manifest["figures"]],
                        csv=manifest["csv"], wall_time_s=run_wall)
         entries.append(manifest)
@@ -287,5 +328,25 @@ def main():
     sys.exit(0 if ok else 1)
 
 
+def end_launch():
+    """~end_launch (true for a scenario run by hand, false under rostest): when the report is done,
+    or failed, it ends the roslaunch that started it with SIGINT, as Ctrl-C would: a quiet shutdown,
+    where a required node that exits makes roslaunch print a red "REQUIRED process [report] has
+    died!" after every successful run."""
+    if not END_LAUNCH[0]:
+        return
+    sys.stdout.flush()
+    try:  # never a rostest (a test reads the report's files after it): only a roslaunch
+        parent = open("/proc/%d/cmdline" % os.getppid(), "rb").read().split(b"\0")
+    except OSError:
+        parent = []
+    if any(os.path.basename(a) == b"rostest" for a in parent[:2]):
+        return
+    os.kill(os.getppid(), signal.SIGINT)
+
+
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    finally:
+        end_launch()
