@@ -12,6 +12,12 @@
   <arg name="gain" default="" doc="N/m, >= 0; empty: the vehicle's weight per metre"/>
   <arg name="torque_gain" default="" doc="N m/rad, >= 0; empty: 5 torque steps per rad"/>
   <arg name="marker_scale" default="0.5" doc="m: size of the marker in rviz"/>
+  <!-- ns checked at parse time (one relative ROS name), as in every launch file; the tool checks
+       its gains itself and names a bad one. -->
+  <include file="$(find aerial_phri)/launch/include/validate_args.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="require_ns" value="true"/>
+  </include>
   <group ns="$(arg ns)">
     <node pkg="aerial_phri" type="push_teleop" name="push_marker" args="--marker" output="screen"
           launch-prefix="/usr/bin/python3" clear_params="true">
