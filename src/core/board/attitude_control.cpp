@@ -1,0 +1,67 @@
+// Reduced-attitude quaternion P law (Brescianini, Hehn, D'Andrea 2013), see attitude_control.h.
+#include "aerial_phri/board/attitude_control.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aerial_phri {
+namespace board {
+
+namespace {
+bool unitQuaternion(const Eigen::Quaterniond& q) {
+  return q.coeffs().allFinite() && std::abs(q.norm() - 1.0) <= 1e-3;
+}
+Eigen::Quaterniond canonical(const Eigen::Quaterniond& q) {
+  return q.w() < 0.0 ? Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z()) : q;
+}
+}  // namespace
+
+bool AttitudeControl::update(const Eigen::Quaterniond& q_W_B_in, const Eigen::Quaterniond& q_W_Bd_in,
+                             const Eigen::Vector3d& omega_ff_Bd) {
+  if (!unitQuaternion(q_W_B_in)) {
+    reject_reason_ = "attitude q_W_B is not a finite unit quaternion";
+    return false;
+  }
+  if (!unitQuaternion(q_W_Bd_in)) {
+    reject_reason_ = "setpoint q_W_Bd is not a finite unit quaternion";
+    return false;
+  }
+  if (!omega_ff_Bd.allFinite()) {
+    reject_reason_ = "setpoint body rate is not finite";
+    return false;
+  }
+  reject_reason_.clear();
+  const Eigen::Quaterniond q = q_W_B_in.normalized(), qd = q_W_Bd_in.normalized();
+  const double w_yaw = std::clamp(params_.yaw_weight, 0.0, 1.0);
+
+  // 1. Tilt: the shortest world rotation taking the body z axis to the desired one, applied to
+  //    the current attitude (keeps the current yaw).
+  const Eigen::Vector3d e_z = q * Eigen::Vector3d::UnitZ(), e_z_d = qd * Eigen::Vector3d::UnitZ();
+  Eigen::Quaterniond q_red = Eigen::Quaterniond::FromTwoVectors(e_z, e_z_d);
+  if (std::abs(q_red.x()) > 1.0 - 1e-5 || std::abs(q_red.y()) > 1.0 - 1e-5) {
+    q_red = qd;  // thrust axes opposite: the tilt rotation is undefined, use the full setpoint
+  } else {
+    q_red = q_red * q;
+  }
+  // 2. Yaw: what is left between q_red and qd is a rotation about the body z axis; scale it.
+  Eigen::Quaterniond q_dyaw = canonical(q_red.inverse() * qd);
+  const double cw = std::clamp(q_dyaw.w(), -1.0, 1.0), sz = std::clamp(q_dyaw.z(), -1.0, 1.0);
+  const Eigen::Quaterniond q_yaw(std::cos(w_yaw * std::acos(cw)), 0.0, 0.0, std::sin(w_yaw * std::asin(sz)));
+  const Eigen::Quaterniond q_target = q_red * q_yaw;
+
+  // 3. Error vector 2 sign(w) vec(q^-1 q_target), body frame.
+  const Eigen::Quaterniond q_e = canonical(q.inverse() * q_target);
+  error_B_ = 2.0 * q_e.vec();
+
+  // 4. P law (the yaw gain divided by its weight, so small yaw errors see MC_YAW_P) plus the
+  //    setpoint's body rate rotated from B_d into B.
+  Eigen::Vector3d gain = params_.attitude_p;
+  if (w_yaw > 1e-4) gain.z() /= w_yaw;
+  Eigen::Vector3d rate = gain.cwiseProduct(error_B_) + (q.inverse() * qd) * omega_ff_Bd;
+  // 5. Rate limits.
+  rate_sp_B_ = rate.cwiseMax(-params_.rate_max).cwiseMin(params_.rate_max);
+  return true;
+}
+
+}  // namespace board
+}  // namespace aerial_phri
