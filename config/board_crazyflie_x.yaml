@@ -10,6 +10,10 @@ board:
   MC_PITCH_P: 10.0
   MC_YAW_P: 6.0
   MC_YAW_WEIGHT: 0.4      # underactuated: yaw yields to roll/pitch (PX4 default)
+  MC_REF_W_N: 0.0         # no reference model: the setpoint is tracked as sent
+  MC_REF_FF: 1.0
+  MC_REF_FF_MAX: 0.0
+  BOARD_SP_RATE_FF: 1.0   # the sender's body rates fed forward
   MC_ROLLRATE_MAX: 10.0   # rad/s
   MC_PITCHRATE_MAX: 10.0
   MC_YAWRATE_MAX: 5.0

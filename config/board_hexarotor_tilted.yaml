@@ -8,6 +8,10 @@ board:
   MC_PITCH_P: 7.0
   MC_YAW_P: 5.0
   MC_YAW_WEIGHT: 1.0      # fully actuated: roll, pitch and yaw tracked alike (PX4 default 0.4)
+  MC_REF_W_N: 7.0         # rad/s: the reference model bounds the board's angular-acceleration demand
+  MC_REF_FF: 1.0
+  MC_REF_FF_MAX: 0.0      # rad/s, 0: no cap
+  BOARD_SP_RATE_FF: 0.0   # the sender's body rates ignored (as PX4 does with an attitude given)
   MC_ROLLRATE_MAX: 3.84   # rad/s (PX4 220 deg/s)
   MC_PITCHRATE_MAX: 3.84
   MC_YAWRATE_MAX: 3.49    # rad/s (PX4 200 deg/s)

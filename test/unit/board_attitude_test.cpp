@@ -26,6 +26,14 @@ Eigen::Quaterniond rpyQuat(double r, double p, double y) {
   return Eigen::Quaterniond(rotationFromRollPitchYaw(r, p, y));
 }
 
+// The P law alone: no reference model, the setpoint's body rate fed forward in full.
+BoardParams lawOnly() {
+  BoardParams p;
+  p.ref_w_n = 0.0;
+  p.setpoint_rate_ff = 1.0;
+  return p;
+}
+
 BoardParams shipped(const std::string& vehicle) {
   BoardParams p;
   const std::string err = loadBoardParams(std::string(AERIAL_PHRI_SOURCE_DIR) + "/config/board_" + vehicle + ".yaml", &p);
@@ -59,18 +67,18 @@ TEST(BoardParams, NamesRangesAndFiles) {
 // --- attitude P law ---------------------------------------------------------------------------
 
 TEST(AttitudeControl, RateSetpointForKnownErrors) {
-  BoardParams p;
+  BoardParams p = lawOnly();
   p.attitude_p = Eigen::Vector3d(6.0, 5.0, 3.0);
   p.yaw_weight = 0.5;
   p.rate_max = Eigen::Vector3d::Constant(50.0);
   AttitudeControl a(p);
   // Given a pure roll error of 0.1 rad, then the rate setpoint is MC_ROLL_P * 2 sin(0.05) on x.
-  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(0.1, 0, 0), Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(0.1, 0, 0), Eigen::Vector3d::Zero(), 0.0));
   EXPECT_NEAR(a.rateSetpoint_B().x(), 6.0 * 2.0 * std::sin(0.05), 1e-12);
   EXPECT_NEAR(a.rateSetpoint_B().tail<2>().norm(), 0.0, 1e-12);
   // A pure yaw error psi is scaled by the weight and the gain divided by it:
   // rate_z = (MC_YAW_P / w) 2 sin(w psi / 2) (~ MC_YAW_P psi for small psi).
-  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(0, 0, 0.4), Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(0, 0, 0.4), Eigen::Vector3d::Zero(), 0.0));
   EXPECT_NEAR(a.rateSetpoint_B().z(), 3.0 / 0.5 * 2.0 * std::sin(0.5 * 0.4 / 2.0), 1e-12);
   EXPECT_NEAR(a.rateSetpoint_B().head<2>().norm(), 0.0, 1e-12);
   // Tilt before yaw: with yaw weight 0 a combined error corrects only the tilt, exactly the
@@ -78,7 +86,7 @@ TEST(AttitudeControl, RateSetpointForKnownErrors) {
   p.yaw_weight = 0.0;
   a.setParams(p);
   const Eigen::Quaterniond q = rpyQuat(0.05, -0.1, 0.3), qd = rpyQuat(-0.2, 0.1, -0.5);
-  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d::Zero(), 0.0));
   const Eigen::Quaterniond tilt = q.inverse() * Eigen::Quaterniond::FromTwoVectors(q * Eigen::Vector3d::UnitZ(), qd * Eigen::Vector3d::UnitZ()) * q;
   Eigen::Vector3d e_tilt = 2.0 * (tilt.w() < 0 ? -1.0 : 1.0) * tilt.vec();
   EXPECT_NEAR((a.error_B() - e_tilt).norm(), 0.0, 1e-12);
@@ -86,45 +94,88 @@ TEST(AttitudeControl, RateSetpointForKnownErrors) {
   // Yaw weight 1 (fully actuated): the error is the full rotation q^-1 qd.
   p.yaw_weight = 1.0;
   a.setParams(p);
-  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d::Zero(), 0.0));
   Eigen::Quaterniond qe = q.inverse() * qd;
   EXPECT_NEAR((a.error_B() - 2.0 * (qe.w() < 0 ? -1.0 : 1.0) * qe.vec()).norm(), 0.0, 1e-12);
 }
 
 TEST(AttitudeControl, FeedForwardLimitsAndBadInput) {
-  BoardParams p;
+  BoardParams p = lawOnly();
   p.rate_max = Eigen::Vector3d(1.0, 2.0, 0.5);
   AttitudeControl a(p);
   // On the setpoint, the rate setpoint is the feed-forward rotated from B_d into B (= itself).
   const Eigen::Quaterniond qd = rpyQuat(0.2, -0.1, 1.0);
-  ASSERT_TRUE(a.update(qd, qd, Eigen::Vector3d(0.3, -0.2, 0.1)));
+  ASSERT_TRUE(a.update(qd, qd, Eigen::Vector3d(0.3, -0.2, 0.1), 0.0));
   EXPECT_NEAR((a.rateSetpoint_B() - Eigen::Vector3d(0.3, -0.2, 0.1)).norm(), 0.0, 1e-12);
   // Off the setpoint, the feed-forward is R_B^T R_Bd omega_ff.
   p.attitude_p = Eigen::Vector3d::Constant(1e-9);
   a.setParams(p);
   const Eigen::Quaterniond q = rpyQuat(0.0, 0.0, 1.0 + M_PI / 2);
-  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d(0.3, 0.0, 0.0)));
+  ASSERT_TRUE(a.update(q, qd, Eigen::Vector3d(0.3, 0.0, 0.0), 0.0));
   const Eigen::Vector3d expected = (q.inverse() * qd) * Eigen::Vector3d(0.3, 0.0, 0.0);
   EXPECT_NEAR((a.rateSetpoint_B() - expected).norm(), 0.0, 1e-6);
   // A large error is limited per axis.
-  a.setParams(BoardParams{});
   p.attitude_p = Eigen::Vector3d::Constant(50.0);
   a.setParams(p);
-  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(1.0, -1.0, 1.0), Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), rpyQuat(1.0, -1.0, 1.0), Eigen::Vector3d::Zero(), 0.0));
   EXPECT_DOUBLE_EQ(std::abs(a.rateSetpoint_B().x()), 1.0);
   EXPECT_DOUBLE_EQ(std::abs(a.rateSetpoint_B().y()), 2.0);
   EXPECT_DOUBLE_EQ(std::abs(a.rateSetpoint_B().z()), 0.5);
   // Upside down (thrust axes opposite): the full setpoint is used, output finite.
-  ASSERT_TRUE(a.update(rpyQuat(M_PI, 0, 0), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(a.update(rpyQuat(M_PI, 0, 0), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 0.0));
   EXPECT_TRUE(a.rateSetpoint_B().allFinite());
   EXPECT_GT(a.rateSetpoint_B().norm(), 0.4);
   // Non-finite or non-unit input: refused, output kept.
   const Eigen::Vector3d before = a.rateSetpoint_B();
-  EXPECT_FALSE(a.update(Eigen::Quaterniond(NAN, 0, 0, 0), qd, Eigen::Vector3d::Zero()));
+  EXPECT_FALSE(a.update(Eigen::Quaterniond(NAN, 0, 0, 0), qd, Eigen::Vector3d::Zero(), 0.0));
   EXPECT_EQ(a.rejectReason(), "attitude q_W_B is not a finite unit quaternion");
-  EXPECT_FALSE(a.update(qd, Eigen::Quaterniond(2, 0, 0, 0), Eigen::Vector3d::Zero()));
-  EXPECT_FALSE(a.update(qd, qd, Eigen::Vector3d(0, NAN, 0)));
+  EXPECT_FALSE(a.update(qd, Eigen::Quaterniond(2, 0, 0, 0), Eigen::Vector3d::Zero(), 0.0));
+  EXPECT_FALSE(a.update(qd, qd, Eigen::Vector3d(0, NAN, 0), 0.0));
+  EXPECT_FALSE(a.update(qd, qd, Eigen::Vector3d::Zero(), -0.1));
   EXPECT_EQ(a.rateSetpoint_B(), before);
+}
+
+TEST(AttitudeControl, ReferenceModelIsCriticallyDamped) {
+  // Given a roll step s of the setpoint at t = 0, the reference model's angle follows the closed
+  // form of a critically damped second-order system, s (1 - (1 + w t) e^(-w t)), and its rate
+  // s w^2 t e^(-w t), at every step (exact discretisation; the model runs on the tangent error
+  // 2 sin(angle / 2), so the closed form holds to O(s^3): s = 2 mrad keeps that below 1e-9).
+  BoardParams p;
+  p.ref_w_n = 7.0;
+  p.ref_ff = 1.0;
+  p.ref_ff_max = 0.0;
+  AttitudeControl a(p);
+  const double s = 0.002, w = 7.0, dt = 0.002;
+  ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 0.0));
+  Eigen::Quaterniond q_d = rpyQuat(s, 0, 0);
+  double worst = 0.0, worst_rate = 0.0, peak_rate = 0.0;
+  for (int k = 1; k <= 1000; ++k) {
+    ASSERT_TRUE(a.update(Eigen::Quaterniond::Identity(), q_d, Eigen::Vector3d::Zero(), dt));
+    const double t = k * dt;
+    const double angle = Eigen::AngleAxisd(a.referenceAttitude()).angle();
+    worst = std::max(worst, std::abs(angle - s * (1.0 - (1.0 + w * t) * std::exp(-w * t))));
+    worst_rate = std::max(worst_rate, std::abs(a.referenceCorrectionRate().x() - s * w * w * t * std::exp(-w * t)));
+    peak_rate = std::max(peak_rate, a.referenceCorrectionRate().x());
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_rate, 1e-9);
+  EXPECT_NEAR(peak_rate, s * w / M_E, 1e-5);  // at t = 1 / w
+  q_d = rpyQuat(0.2, 0, 0);
+  // The P law tracks the model, not the raw setpoint: at the start it asks for the model's rate.
+  AttitudeControl b(p);
+  ASSERT_TRUE(b.update(Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 0.0));
+  ASSERT_TRUE(b.update(Eigen::Quaterniond::Identity(), q_d, Eigen::Vector3d::Zero(), dt));
+  EXPECT_LT(b.rateSetpoint_B().x(), 0.05 * p.attitude_p.x() * 0.2);
+  // The setpoint's body rate moves the model when BOARD_SP_RATE_FF = 1, is ignored when 0.
+  p.setpoint_rate_ff = 0.0;
+  AttitudeControl c(p);
+  ASSERT_TRUE(c.update(Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), 0.0));
+  ASSERT_TRUE(c.update(Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), Eigen::Vector3d(1, 0, 0), dt));
+  EXPECT_EQ(c.rateSetpoint_B().norm(), 0.0);
+  p.setpoint_rate_ff = 1.0;
+  c.setParams(p);
+  ASSERT_TRUE(c.update(Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), Eigen::Vector3d(1, 0, 0), dt));
+  EXPECT_NEAR(c.rateSetpoint_B().x(), 1.0, 0.05);
 }
 
 // --- rate PID ---------------------------------------------------------------------------------

@@ -30,6 +30,18 @@ struct BoardParams {
   /// MC_YAW_WEIGHT: share of the yaw error corrected together with roll/pitch, [0, 1]; a
   /// fully-actuated vehicle tracks all axes alike: 1.
   double yaw_weight = 0.4;
+  /// MC_REF_W_N: natural frequency of the critically damped reference model that smooths the
+  /// attitude setpoint and gives the rate feed-forward, rad/s, [0, 200]; 0 (not in PX4, whose
+  /// range starts at 1): no model, the setpoint itself is tracked.
+  double ref_w_n = 50.0;
+  /// MC_REF_FF: share of the reference model's rate fed forward, [0, 1].
+  double ref_ff = 1.0;
+  /// MC_REF_FF_MAX: per-axis cap on that feed-forward, rad/s, [0, 100], 0 = no cap (PX4: deg/s).
+  double ref_ff_max = 1.745;  // PX4's 100 deg/s
+  /// BOARD_SP_RATE_FF (not PX4): share of SET_ATTITUDE_TARGET's body rates fed forward when an
+  /// attitude is given too, [0, 1]. PX4 flies the attitude alone (0); 1 feeds the sender's rates
+  /// forward (and, with the reference model on, moves the model's attitude with them).
+  double setpoint_rate_ff = 0.0;
   /// MC_ROLLRATE_MAX, MC_PITCHRATE_MAX, MC_YAWRATE_MAX: body-rate setpoint limits, rad/s, (0, 100].
   Eigen::Vector3d rate_max = Eigen::Vector3d(3.84, 3.84, 3.49);  // PX4's 220, 220, 200 deg/s
 

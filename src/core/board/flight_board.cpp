@@ -13,6 +13,7 @@ FlightBoard::FlightBoard(const VehicleParams& model, const BoardParams& params)
 
 void FlightBoard::reset() {
   rate_.reset();
+  attitude_.reset();
   allocator_.idle();
   rate_sp_B_.setZero();
   idle_ = true;
@@ -41,7 +42,7 @@ bool FlightBoard::update(double dt) {
   const Eigen::Vector3d rate_ff = sp.omega_Bd.cwiseProduct(sp.rate_valid.cast<double>());
   Eigen::Vector3d rate_sp;
   if (sp.attitude_valid) {
-    if (!attitude_.update(state_.q_W_B, sp.q_W_Bd, rate_ff)) {
+    if (!attitude_.update(state_.q_W_B, sp.q_W_Bd, rate_ff, idle_ ? 0.0 : dt)) {
       reject_reason_ = attitude_.rejectReason();
       return false;
     }

@@ -149,7 +149,7 @@ class AttitudeClosedLoop(unittest.TestCase):
         rospy.init_node('bridge_attitude_closed_loop_test')
         g = lambda k: rospy.get_param('~' + k)  # noqa: E731
         sim_ns, ns, end_time, t_from = g('sim_ns'), g('ns'), float(g('end_time')), float(g('t_from'))
-        timeline, asserted = g('timeline'), g('asserted')
+        timeline, asserted = g('timeline'), rospy.get_param('~asserted', {})
         reorient = len(attitude_events(timeline, end_time)) > 1
         status = {}
 
