@@ -6,7 +6,7 @@
 board:
   MC_ROLL_P: 7.0          # 1/s: attitude error (rad) -> rate setpoint
   MC_PITCH_P: 7.0
-  MC_YAW_P: 5.0
+  MC_YAW_P: 3.0
   MC_YAW_WEIGHT: 1.0      # fully actuated: roll, pitch and yaw tracked alike (PX4 default 0.4)
   MC_REF_W_N: 7.0         # rad/s: the reference model bounds the board's angular-acceleration demand
   MC_REF_FF: 1.0
@@ -14,13 +14,13 @@ board:
   BOARD_SP_RATE_FF: 0.0   # the sender's body rates ignored (as PX4 does with an attitude given)
   MC_ROLLRATE_MAX: 3.84   # rad/s (PX4 220 deg/s)
   MC_PITCHRATE_MAX: 3.84
-  MC_YAWRATE_MAX: 3.49    # rad/s (PX4 200 deg/s)
+  MC_YAWRATE_MAX: 0.6     # rad/s: the yaw torque authority is small (its demand would clip the lateral force)
   MC_ROLLRATE_P: 25.0     # 1/s: rate error (rad/s) -> angular acceleration (rad/s^2)
   MC_PITCHRATE_P: 25.0
-  MC_YAWRATE_P: 18.0
+  MC_YAWRATE_P: 6.0
   MC_ROLLRATE_I: 20.0     # 1/s^2
   MC_PITCHRATE_I: 20.0
-  MC_YAWRATE_I: 10.0
+  MC_YAWRATE_I: 3.0
   MC_ROLLRATE_D: 0.0
   MC_PITCHRATE_D: 0.0
   MC_YAWRATE_D: 0.0

@@ -67,8 +67,10 @@ def score(samples, events, t_from, end_time, reorient):
     hold = []
     for (t0, a), t1 in zip(events, cmds[1:]):
         q_ref = quat_from_rpy(*a)
-        hold += [quat_angle(x[2], q_ref) for x in s if max(t0 + 1.5, t_from) <= x[0] < t1]
-    out = {'e_rms': rms(e), 'e_max': max(e), 'hold_rms': rms(hold), 'hold_max': max(hold), 'n': len(s)}
+        hold += [(quat_angle(x[2], q_ref), x[0]) for x in s if max(t0 + 1.5, t_from) <= x[0] < t1]
+    worst = max(hold)
+    out = {'e_rms': rms(e), 'e_max': max(e), 'hold_rms': rms([h for h, _ in hold]), 'hold_max': worst[0],
+           'hold_max_t': worst[1], 'n': len(s)}
     if reorient:
         for (t_prev, a0), (t_cmd, a1) in zip(events[:-1], events[1:]):
             for axis, name in ((0, 'roll'), (1, 'pitch'), (2, 'yaw')):
@@ -172,7 +174,12 @@ class AttitudeClosedLoop(unittest.TestCase):
         print('bridge status: %s; lockstep timeouts %d' % (
             ' '.join('%s=%s' % kv for kv in sorted(status.items())), rec.timeouts))
         units = {'e_rms': (1e3, 'mm'), 'e_max': (1e3, 'mm'), 'hold_rms': (1.0, 'rad'), 'hold_max': (1.0, 'rad')}
-        keys = ['e_rms', 'e_max', 'hold_rms', 'hold_max'] + sorted(k for k in d if k.startswith('rise_'))
+        # The requirement's bounds (as flight_test.py's hover_and_reorient / nodelet_hover): position
+        # RMS and max, attitude RMS in holds, step rise times. The attitude maximum in holds is
+        # printed (with its time) but not a bound there.
+        keys = ['e_rms', 'e_max', 'hold_rms'] + sorted(k for k in d if k.startswith('rise_'))
+        print('  hold_max         wire %9.4f rad at %.3f s   direct %9.4f rad at %.3f s (printed only)' % (
+            w['hold_max'], w['hold_max_t'], d['hold_max'], d['hold_max_t']))
         for k in keys:
             f, u = units.get(k, (1.0, 's'))
             print('  %-16s wire %9.4f %s   direct %9.4f %s   limit 1.5 x direct %9.4f %s   asserted %s' % (
