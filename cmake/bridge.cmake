@@ -79,3 +79,10 @@ if(AERIAL_PHRI_BRIDGE)
     endforeach()
   endif()
 endif()
+
+# Attitude level closed through the wire (test/ros/bridge/bridge_attitude_{hexarotor,quadrotor}.test,
+# registered by the glob above with the bridge and board_emulator): each test also runs
+# aerial_phri_batch for the direct run it compares with, so `make tests` builds it too.
+if(AERIAL_PHRI_BRIDGE AND CATKIN_ENABLE_TESTING AND TARGET tests AND TARGET aerial_phri_batch)
+  add_dependencies(tests aerial_phri_batch)
+endif()
