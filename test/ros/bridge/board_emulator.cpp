@@ -103,9 +103,8 @@ class BoardEmulator {
     board_.reset(new board::FlightBoard(model, params));
     ROS_INFO("board_emulator: attitude level on (%s, %d rotors, MC_ROLL_P %.2f, MC_ROLLRATE_P %.2f, "
              "MC_YAW_WEIGHT %.2f, max_thrust %.2f N)", model.name.c_str(), model.n(), params.attitude_p.x(),
-             params.rate_p.x(), params.yaw_weight, cp_max_thrust());
+             params.rate_p.x(), params.yaw_weight, curve_->params().max_thrust);
   }
-  double cp_max_thrust() const { return curve_->params().max_thrust; }
 
   static uint64_t usec(const ros::Time& t) { return t.toNSec() / 1000u; }
 
