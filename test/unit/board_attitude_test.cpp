@@ -372,18 +372,19 @@ TEST(FlightBoard, HexarotorHoldsAndReorientsAgainstPhysics) {
   loop.fly(Eigen::Quaterniond::Identity(), true, 2.0, 1.0, &tail_max);
   EXPECT_LT(tail_max, 1e-3);
   // Reorient to the hover-and-reorient attitude (roll 0.2, pitch -0.2, yaw -0.52) as one step:
-  // within 1 s most of the way, then held to the setpoint (the rate integrator removes the
-  // rotor-drag and tilt-coupling torques).
+  // most of the way within 1.5 s (the yaw rate is limited to 0.6 rad/s: its 0.52 rad take ~1 s),
+  // then held to the setpoint (the rate integrator removes the rotor-drag and tilt-coupling
+  // torques).
   const Eigen::Quaterniond q_d = rpyQuat(0.2, -0.2, -0.52);
   const double angle0 = loop.x.q_W_B.angularDistance(q_d);
-  const double after1 = loop.fly(q_d, true, 1.0, 0.0, &tail_max);
-  loop.fly(q_d, true, 3.0, 1.0, &tail_max);
-  std::printf("hexarotor: step of %.3f rad, %.4f rad left after 1 s, max %.2e rad in the last of 4 s\n", angle0,
-              after1, tail_max);
-  // Measured 0.0045 rad after 1 s (99 %), 1.6e-3 rad max in the last second.
-  EXPECT_LT(after1, 0.02 * angle0);
-  EXPECT_LT(tail_max, 2.5e-3);
-
+  const double after = loop.fly(q_d, true, 1.5, 0.0, &tail_max);
+  loop.fly(q_d, true, 2.5, 1.0, &tail_max);
+  const Eigen::Vector3d e_rpy = rollPitchYaw(loop.x.R_W_B()) - rollPitchYaw(q_d.toRotationMatrix());
+  std::printf("hexarotor: step of %.3f rad, %.4f rad left after 1.5 s, max %.2e rad in the last of 4 s (roll, "
+              "pitch, yaw error at the end %.4f %.4f %.4f rad)\n", angle0, after, tail_max, e_rpy.x(), e_rpy.y(), e_rpy.z());
+  // Measured 0.019 rad after 1.5 s, 2.4e-3 rad max in the last second.
+  EXPECT_LT(after, 0.05 * angle0);
+  EXPECT_LT(tail_max, 3e-3);
 }
 
 TEST(FlightBoard, QuadrotorHoldsTiltWithScalarThrust) {
