@@ -2,7 +2,7 @@
 # include/aerial_phri/board/), tilted hexarotor. Names as PX4's parameters; units SI (rates rad/s,
 # PX4 uses deg/s for *_MAX) and the rate loop's output is an angular acceleration (rad/s^2) that
 # the allocation multiplies by the inertia, so the gains are 1/s, 1/s^2 (PX4: normalised torque).
-# docs/mavlink_bridge.md "Board emulator" explains each choice; ranges in board_params.h.
+# docs/mavlink_bridge.md "The board emulator's attitude level" explains each choice; ranges in board_params.h.
 board:
   MC_ROLL_P: 7.0          # 1/s: attitude error (rad) -> rate setpoint
   MC_PITCH_P: 7.0

@@ -57,7 +57,7 @@ bool AttitudeControl::update(const Eigen::Quaterniond& q_W_B_in, const Eigen::Qu
       const Eigen::Vector3d e = 2.0 * canonical(q_ref_.inverse() * q_sp).vec();
       const double x = w_n * dt, em = std::exp(-x);
       const double a = (1.0 + x) * em, b = dt * em, c = w_n * w_n * dt * em, d = (1.0 - x) * em;
-      // Integral of w_corr over the step = e(0) - e(dt); e(dt) = a e + ... - b w_corr.
+      // Over the step: integral of w_corr = e(0) - e(dt), with e(dt) = a e(0) - b w_corr(0).
       const Eigen::Vector3d dphi = omega_cmd_ref * dt + (1.0 - a) * e + b * omega_corr_;
       omega_corr_ = c * e + d * omega_corr_;
       const double angle = dphi.norm();
