@@ -8,3 +8,4 @@ thrust_curve: {omega_max: 2500.0, model_factor: 1.0, max_thrust: 0.575}
 attitude: {use_thrust_body: false, max_body_rate: 20.0}
 stamps: board
 command_max_age: 1.0
+streams: {request: false}  # the emulator streams at the simulator's rate and answers no COMMAND_LONG
