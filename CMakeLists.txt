@@ -18,7 +18,8 @@ else()
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
 endif()
 set(ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-    trajectory_msgs rosgraph_msgs tf2 tf2_ros tf2_eigen tf2_geometry_msgs rosbag topic_tools)
+    trajectory_msgs rosgraph_msgs tf2 tf2_ros tf2_eigen tf2_geometry_msgs rosbag topic_tools
+    dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS message_generation ${ROS_DEPS})
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -26,6 +27,18 @@ find_package(tinyxml2 REQUIRED)
 
 add_message_files(FILES RotorSpeeds.msg Push.msg AttitudeThrust.msg ControllerStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# Live tuning (docs/live_tuning.md): cfg/*.cfg read their ranges from the one table the start-up
+# validation includes, include/aerial_phri/common/live_param_table.h (regenerated when it changes).
+set(LIVE_CFGS Admittance WrenchObserver)
+foreach(cfg ${LIVE_CFGS})
+  list(APPEND LIVE_CFG_FILES cfg/${cfg}.cfg)
+endforeach()
+generate_dynamic_reconfigure_options(${LIVE_CFG_FILES})
+foreach(cfg ${LIVE_CFGS})
+  add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTINATION}/${cfg}Config.h APPEND
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/aerial_phri/common/live_param_table.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/cfg/live_param_table.py)
+endforeach()
 
 catkin_package(
   INCLUDE_DIRS include

@@ -36,6 +36,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>rosbag</depend>
   <depend>topic_tools</depend>
+  <depend>dynamic_reconfigure</depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rospy</exec_depend>

@@ -4,7 +4,7 @@
 # are core (src/core/estimation/, globbed into aerial_phri_core).
 add_library(aerial_phri_estimation_nodes src/nodes/wrench_observer.cpp)
 target_link_libraries(aerial_phri_estimation_nodes PUBLIC aerial_phri_ros aerial_phri_core ${catkin_LIBRARIES})
-add_dependencies(aerial_phri_estimation_nodes ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(aerial_phri_estimation_nodes ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(aerial_phri_estimation_nodes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(wrench_observer_node src/nodes/wrench_observer_node.cpp)

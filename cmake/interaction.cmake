@@ -3,7 +3,7 @@
 add_library(aerial_phri_interaction_nodes src/nodes/admittance_shaper.cpp
   src/nodes/virtual_environment_server.cpp)
 target_link_libraries(aerial_phri_interaction_nodes PUBLIC aerial_phri_ros aerial_phri_core ${catkin_LIBRARIES})
-add_dependencies(aerial_phri_interaction_nodes ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(aerial_phri_interaction_nodes ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(aerial_phri_interaction_nodes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(admittance_node src/nodes/admittance_node.cpp)

@@ -21,6 +21,7 @@ PKGS=(
   python3-rosbag python3-rospy python3-yaml python3-numpy python3-matplotlib
   ros-robot-state-publisher topic-tools librosbag-dev libtopic-tools-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure  # live tuning (docs/live_tuning.md)
   libbenchmark-dev libtinyxml2-dev liburdfdom-headers-dev libyaml-cpp-dev
   colcon python3-colcon-ros python3-colcon-cmake python3-colcon-bash
   python3-colcon-test-result

@@ -93,6 +93,15 @@ AdmittanceShaper::AdmittanceShaper(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
     bias_sub_ = nh_.subscribe(topics::kWrenchBias, 2, &AdmittanceShaper::onBias, this, hints);
   state_sub_ = nh_.subscribe(topics::kControllerState, 10, &AdmittanceShaper::onControllerState, this, hints);
   compliant_srv_ = pnh.advertiseService("compliant", &AdmittanceShaper::onCompliant, this);
+  AdmittanceLiveSettings live;
+  live.params = admittance_->params();
+  live.compliant = compliant_;
+  tuning_.reset(new LiveTuning<AdmittanceLiveSettings>(
+      "admittance", live,
+      [](AdmittanceLiveSettings& s, const std::string& key, int index) { return s.params.member(key, index); },
+      [](AdmittanceLiveSettings& s, const std::string& name) { return name == "compliant" ? &s.compliant : nullptr; }));
+  tuning_server_.reset(new LiveParamServer<AdmittanceConfig, AdmittanceLiveSettings>(
+      pnh, tuning_.get(), &mutex_, "admittance " + ns_));
   wait_timer_ = nh_.createWallTimer(ros::WallDuration(estimate_wait_), &AdmittanceShaper::onWaitTimeout,
                                     this, true, false);
   const auto z = params.dampingRatio();
@@ -114,11 +123,26 @@ AdmittanceShaper::AdmittanceShaper(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
              "torques are ignored, only x, y, z and yaw are shaped", ns_.c_str());
 }
 
+void AdmittanceShaper::applyTuning(const ros::Time& stamp) {
+  std::string note;
+  if (!tuning_->takeDue(static_cast<int64_t>(stamp.toNSec()), &note)) return;
+  const AdmittanceLiveSettings& s = tuning_->current();
+  const std::string error = admittance_->setParams(s.params);
+  if (!error.empty()) {  // validated on request: cannot happen, but never apply half
+    ROS_ERROR("admittance %s: live change not applied at t = %.3f s: %s", ns_.c_str(), stamp.toSec(), error.c_str());
+    return;
+  }
+  compliant_ = s.compliant;
+  ROS_INFO("admittance %s: live change applied at t = %.3f s: %s", ns_.c_str(), stamp.toSec(), note.c_str());
+}
+
 bool AdmittanceShaper::onCompliant(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
-  compliant_ = req.data;
+  // Through the live settings (applied at the next period boundary, as a dynamic_reconfigure
+  // `compliant` change), so the two ways of switching never disagree.
+  tuning_->request({}, {{"compliant", static_cast<bool>(req.data)}}, 0);
   res.success = true;
-  res.message = compliant_ ? "compliant" : "stiff (the displacement decays to the nominal reference)";
+  res.message = req.data ? "compliant" : "stiff (the displacement decays to the nominal reference)";
   ROS_INFO("admittance %s: %s", ns_.c_str(), res.message.c_str());
   return true;
 }
@@ -196,13 +220,8 @@ void AdmittanceShaper::onEstimate(const geometry_msgs::WrenchStampedConstPtr& ms
                               "body frame (<ns>/base_link); counted as zero", ns_.c_str(), frame.c_str());
     e.valid = false;
   }
-  const auto& p = admittance_->params();
-  if (e.valid && (e.force_B.norm() > p.max_force || e.torque_B.norm() > p.max_torque)) {
-    AERIAL_PHRI_WARN_THROTTLE(1.0, "admittance %s: wrench/estimate |force| %.3g N or |torque| %.3g N m "
-                              "beyond admittance/max_force %.3g N, max_torque %.3g N m; counted as zero",
-                              ns_.c_str(), e.force_B.norm(), e.torque_B.norm(), p.max_force, p.max_torque);
-    e.valid = false;
-  }
+  // |force| > admittance/max_force is checked where the estimate is used (tryAnswer): the limit
+  // is live, and a change applies at a period boundary, not at an estimate's arrival.
   if (!e.valid) {
     e.force_B.setZero();
     e.torque_B.setZero();
@@ -350,6 +369,7 @@ void AdmittanceShaper::tryAnswer(bool force) {
   }
   waiting_ = false;
   wait_timer_.stop();
+  applyTuning(stamp);  // live changes due at this period boundary (docs/live_tuning.md)
   // Keep the last good one (real time: the newest stamped before t_k).
   if (!nominal) nominal = nominalBefore(lockstep_ ? prev : stamp - ros::Duration(0, 1));
   if (!estimate) {
@@ -361,6 +381,14 @@ void AdmittanceShaper::tryAnswer(bool force) {
   }
 
   if (nominal) admittance_->setNominal(nominal->point);
+  const auto& p = admittance_->params();
+  if (estimate && estimate->valid && (estimate->force_B.norm() > p.max_force || estimate->torque_B.norm() > p.max_torque)) {
+    AERIAL_PHRI_WARN_THROTTLE(1.0, "admittance %s: wrench/estimate |force| %.3g N or |torque| %.3g N m "
+                              "beyond admittance/max_force %.3g N, max_torque %.3g N m; counted as zero",
+                              ns_.c_str(), estimate->force_B.norm(), estimate->torque_B.norm(), p.max_force,
+                              p.max_torque);
+    estimate = nullptr;
+  }
   if (estimate && estimate->valid)
     admittance_->setWrench(estimate->force_B, estimate->torque_B, R_prev_W_B_);
   else

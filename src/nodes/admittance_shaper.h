@@ -44,6 +44,12 @@
  * rank [F; H] = 6; otherwise only x, y, z and yaw are shaped.
  * Service: ~compliant (std_srvs/SetBool): true = comply, false = stiff (the displacement decays
  * smoothly to the nominal reference).
+ *
+ * Live tuning (docs/live_tuning.md): dynamic_reconfigure on ~ (cfg/Admittance.cfg: M_*, D_*, K_*
+ * per axis, deadbands, limits, compliant, apply_at), e.g. `rosrun dynamic_reconfigure dynparam
+ * set /hex/admittance K_x 20`. A refused value keeps the old one with a warning naming it; an
+ * accepted change applies when the answer to the first state stamped >= apply_at is computed
+ * (0: the next answer), so a lockstep run stays deterministic. D is kept when M or K change.
  */
 #include <deque>
 #include <memory>
@@ -57,12 +63,23 @@
 #include <std_srvs/SetBool.h>
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
+#include <aerial_phri/AdmittanceConfig.h>
+
+#include "aerial_phri/common/live_tuning.h"
 #include "aerial_phri/interaction/admittance.h"
 #include "aerial_phri/interaction/admittance_engagement.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
+#include "live_param_server.h"
 #include "lockstep_topic.h"
 
 namespace aerial_phri {
+
+/// What dynamic_reconfigure changes on the admittance (live_tuning.h).
+struct AdmittanceLiveSettings {
+  AdmittanceParams params;
+  bool compliant = true;
+  std::string validate() const { return params.validate(); }
+};
 
 class AdmittanceShaper {
  public:
@@ -99,6 +116,8 @@ class AdmittanceShaper {
   ControllerMode controllerModeBefore(const ros::Time& stamp) const;  // newest stamped < stamp
   /// Feeds the engagement rule for the answer to `stamp` and applies it; logs its changes.
   void engage(const ros::Time& stamp, const ros::Time& prev);
+  /// Applies the live changes due at `stamp` (a period boundary); caller holds mutex_.
+  void applyTuning(const ros::Time& stamp);
 
   std::mutex mutex_;
   ros::NodeHandle nh_;
@@ -109,6 +128,8 @@ class AdmittanceShaper {
   bool lockstep_ = true;   // false (real time): never wait, use the newest inputs before t_k
   bool fully_actuated_ = true;
   std::string ns_;  // for messages
+  std::unique_ptr<LiveTuning<AdmittanceLiveSettings>> tuning_;
+  std::unique_ptr<LiveParamServer<AdmittanceConfig, AdmittanceLiveSettings>> tuning_server_;
 
   LockstepSubscriber odometry_sub_, nominal_sub_, estimate_sub_;  // lockstep topics (lockstep_topic.h)
   ros::Subscriber bias_sub_;                                        // latched

@@ -123,6 +123,11 @@ WrenchObserverNode::WrenchObserverNode(ros::NodeHandle nh, ros::NodeHandle pnh) 
       nh, topics::kImu, 100, &WrenchObserverNode::onImu, this, hints);
   odometry_sub_ = LockstepSubscriber::subscribe(
       nh, topics::kOdometry, 100, &WrenchObserverNode::onOdometry, this, hints);
+  tuning_.reset(new LiveTuning<WrenchObserverParams>(
+      "observer", params_,
+      [](WrenchObserverParams& p, const std::string& key, int index) { return p.member(key, index); }));
+  tuning_server_.reset(new LiveParamServer<WrenchObserverConfig, WrenchObserverParams>(
+      pnh, tuning_.get(), &tuning_mutex_, "wrench_observer (" + frame_ + ")"));
   tare_srv_ = nh.advertiseService(topics::kTare, &WrenchObserverNode::onTare, this);
   tare_force_srv_ = nh.advertiseService(topics::kTareForce, &WrenchObserverNode::onTareForce, this);
   ROS_INFO("wrench_observer: %s mode, model mass %.4f kg (x%.2f), inertia x%.2f, %s; tare %s after "
@@ -228,6 +233,19 @@ WrenchObserverNode::Resolve WrenchObserverNode::resolve(bool force) {
     why = pending_why_;
   }
   pending_ = false;
+  {  // live changes due at this period boundary (docs/live_tuning.md)
+    std::lock_guard<std::mutex> lock(tuning_mutex_);
+    std::string note;
+    if (tuning_->takeDue(static_cast<int64_t>(t.toNSec()), &note)) {
+      const std::string error = observer_->setGains(tuning_->current());
+      if (error.empty())
+        ROS_INFO("wrench_observer (%s): live change applied at t = %.3f s: %s", frame_.c_str(), t.toSec(),
+                 note.c_str());
+      else
+        ROS_ERROR("wrench_observer (%s): live change not applied at t = %.3f s: %s", frame_.c_str(),
+                  t.toSec(), error.c_str());
+    }
+  }
   const bool usable = pending_valid_ && rotors && (!use_imu_ || imu);
   if (!usable) {
     // One throttle per cause, so that one cause never hides another's first message.

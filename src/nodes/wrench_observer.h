@@ -30,9 +30,15 @@
  * max_change_torque, max_push_force, max_push_torque, hold_time, window, force_frame},
  * stale_timeout; see config/<vehicle>_observer.yaml. Invalid values stop the node with the full
  * parameter name.
+ *
+ * Live tuning (docs/live_tuning.md): dynamic_reconfigure on ~ (cfg/WrenchObserver.cfg:
+ * momentum_gain_<fx..tz>, cutoff_hz_<fx..tz>, apply_at), e.g. `rosrun dynamic_reconfigure dynparam
+ * set /hex/observer momentum_gain_fx 2`. Refused values keep the old ones with a named warning;
+ * accepted ones apply when the estimate for the first state stamped >= apply_at is computed.
  */
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <aerial_phri/RotorSpeeds.h>
@@ -42,7 +48,11 @@
 #include <sensor_msgs/Imu.h>
 #include <std_srvs/Trigger.h>
 
+#include <aerial_phri/WrenchObserverConfig.h>
+
+#include "aerial_phri/common/live_tuning.h"
 #include "aerial_phri/estimation/wrench_observer.h"
+#include "live_param_server.h"
 #include "lockstep_topic.h"
 
 namespace aerial_phri {
@@ -88,6 +98,9 @@ class WrenchObserverNode {
 
   WrenchObserverParams params_;
   std::unique_ptr<WrenchObserver> observer_;
+  std::mutex tuning_mutex_;  // guards tuning_ (its server's callback vs the answer)
+  std::unique_ptr<LiveTuning<WrenchObserverParams>> tuning_;
+  std::unique_ptr<LiveParamServer<WrenchObserverConfig, WrenchObserverParams>> tuning_server_;
   double stale_timeout_ = 0.05;
   bool use_imu_ = false;
   std::string frame_;

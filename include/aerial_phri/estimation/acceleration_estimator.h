@@ -33,6 +33,8 @@ class AccelerationEstimator : public WrenchEstimator {
 
   std::string name() const override { return "acceleration"; }
   const Vector6d& cutoffHz() const { return cutoff_hz_; }
+  /// Live tuning: f_c from the next step on (the filter state is kept), Hz, each > 0.
+  void setCutoffHz(const Vector6d& cutoff_hz) { cutoff_hz_ = cutoff_hz; }
 
  protected:
   void initialize(const ObserverMeasurement& m, bool keep_residual) override;

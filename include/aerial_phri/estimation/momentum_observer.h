@@ -60,6 +60,8 @@ class MomentumObserver : public WrenchEstimator {
 
   std::string name() const override { return "momentum"; }
   const Vector6d& gain() const { return gain_; }
+  /// Live tuning: K from the next step on (the momentum and residual are kept), rad/s, each > 0.
+  void setGain(const Vector6d& gain_rad_s) { gain_ = gain_rad_s; }
 
  protected:
   void initialize(const ObserverMeasurement& m, bool keep_residual) override;

@@ -42,6 +42,11 @@ class WrenchObserver {
   /// The `tare/force` service: tare over the next window whatever the motion (experts).
   void forceTare() { tare_.forceTare(); }
   void clearBias() { tare_.clear(); }
+  /// Live tuning (docs/live_tuning.md): momentum/gain and acceleration/cutoff_hz of `params`
+  /// from the next update() on (the estimator's state and the bias are kept; the mode and the
+  /// tare settings are not live: they must equal the current ones). Returns "" or why refused
+  /// (validate()'s message), keeping the old gains.
+  std::string setGains(const WrenchObserverParams& params);
 
   /// Bias-free estimate on the vehicle at the CoM, body frame (N; N m).
   const BodyWrench& wrench() const { return wrench_; }

@@ -65,6 +65,15 @@ struct WrenchObserverParams {
   /// Empty if valid, else one line naming the parameter, e.g.
   /// "`momentum/gain[2]` must be in (0, 1000] rad/s, got -1".
   std::string validate() const;
+
+  /// The live member behind key `key` ("momentum/gain", "acceleration/cutoff_hz") at `index`;
+  /// nullptr otherwise. For live tuning (live_tuning.h).
+  double* member(const std::string& key, int index) {
+    if (index < 0 || index >= 6) return nullptr;
+    if (key == "momentum/gain") return &momentum_gain(index);
+    if (key == "acceleration/cutoff_hz") return &acceleration_cutoff_hz(index);
+    return nullptr;
+  }
 };
 
 }  // namespace aerial_phri

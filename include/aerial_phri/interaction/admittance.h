@@ -53,6 +53,10 @@ class Admittance {
   void clearWrench();
   /// true: comply (default); false: stiff, the displacement decays to zero.
   void setCompliant(bool compliant) { compliant_ = compliant; }
+  /// Live tuning (docs/live_tuning.md): new M, D, K, deadbands and limits from the next update()
+  /// on; the displacement state is kept (then clamped to the new limits). Invalid params:
+  /// returns validate()'s message and keeps the old ones. shape_roll_pitch is kept.
+  std::string setParams(const AdmittanceParams& params);
 
   // --- update ---------------------------------------------------------------------------------
   /**

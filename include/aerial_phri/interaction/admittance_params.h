@@ -61,6 +61,10 @@ struct AdmittanceParams {
    * Returns an error naming the key for unknown keys or wrong lengths, else "".
    */
   std::string fromMap(const std::map<std::string, std::vector<double>>& values);
+
+  /// The member behind YAML key `key` (mass, damping, stiffness, force_deadband, ...) at `index`
+  /// (0 for a scalar); nullptr for an unknown key or index. For live tuning (live_tuning.h).
+  double* member(const std::string& key, int index);
 };
 
 }  // namespace aerial_phri

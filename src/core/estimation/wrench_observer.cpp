@@ -28,6 +28,18 @@ std::unique_ptr<WrenchObserver> WrenchObserver::create(const VehicleParams& mode
   return std::unique_ptr<WrenchObserver>(new WrenchObserver(std::move(est), params, model.mass * kGravity));
 }
 
+std::string WrenchObserver::setGains(const WrenchObserverParams& params) {
+  WrenchObserverParams p = params_;
+  p.momentum_gain = params.momentum_gain;
+  p.acceleration_cutoff_hz = params.acceleration_cutoff_hz;
+  const std::string error = p.validate();
+  if (!error.empty()) return error;
+  params_ = p;
+  if (auto* m = dynamic_cast<MomentumObserver*>(estimator_.get())) m->setGain(p.momentum_gain);
+  if (auto* a = dynamic_cast<AccelerationEstimator*>(estimator_.get())) a->setCutoffHz(p.acceleration_cutoff_hz);
+  return "";
+}
+
 bool WrenchObserver::update(double dt) {
   tared_now_ = false;
   if (!estimator_->update(measurement_, dt)) return false;

@@ -1,17 +1,12 @@
 #include "aerial_phri/estimation/wrench_observer_params.h"
 
+#include "aerial_phri/common/live_param_table.h"
+
 #include <cmath>
 #include <sstream>
 
 namespace aerial_phri {
 
-namespace {
-
-bool inRange(double v, double lo_open, double hi_closed) {
-  return std::isfinite(v) && v > lo_open && v <= hi_closed;
-}
-
-}  // namespace
 
 double WrenchObserverParams::slowestTimeConstant() const {
   if (mode == "acceleration") return 1.0 / (2.0 * M_PI * acceleration_cutoff_hz.minCoeff());
@@ -24,32 +19,23 @@ std::string WrenchObserverParams::validate() const {
     os << "`mode` must be `momentum` or `acceleration`, got `" << mode << "`";
     return os.str();
   }
+  // Ranges: include/aerial_phri/common/live_param_table.h (shared with cfg/WrenchObserver.cfg).
   for (int j = 0; j < 6; ++j) {
-    if (!inRange(momentum_gain(j), 0.0, 1000.0)) {
-      os << "`momentum/gain[" << j << "]` must be in (0, 1000] rad/s, got " << momentum_gain(j);
-      return os.str();
-    }
-    if (!inRange(acceleration_cutoff_hz(j), 0.0, 100.0)) {
-      os << "`acceleration/cutoff_hz[" << j << "]` must be in (0, 100] Hz, got "
-         << acceleration_cutoff_hz(j);
-      return os.str();
-    }
+    for (const std::string& e : {checkLiveParam("observer", "momentum/gain", "", j, momentum_gain(j)),
+                                 checkLiveParam("observer", "acceleration/cutoff_hz", "", j,
+                                                acceleration_cutoff_hz(j))})
+      if (!e.empty()) return e;
   }
-  const std::pair<const char*, double> positive[] = {
+  const std::pair<const char*, double> tare_values[] = {
       {"tare/min_altitude", tare.min_altitude}, {"tare/max_speed", tare.max_speed},
       {"tare/max_rate", tare.max_rate},         {"tare/hold_time", tare.hold_time},
       {"tare/window", tare.window},
       {"tare/max_change_force", tare.max_change_force}, {"tare/max_change_torque", tare.max_change_torque},
-      {"tare/max_push_force", tare.max_push_force},     {"tare/max_push_torque", tare.max_push_torque}};
-  for (const auto& p : positive) {
-    if (!inRange(p.second, 0.0, 1e6)) {
-      os << "`" << p.first << "` must be > 0, got " << p.second;
-      return os.str();
-    }
-  }
-  if (!inRange(tare.min_thrust_share, 0.0, 1.0)) {
-    os << "`tare/min_thrust_share` must be in (0, 1], got " << tare.min_thrust_share;
-    return os.str();
+      {"tare/max_push_force", tare.max_push_force},     {"tare/max_push_torque", tare.max_push_torque},
+      {"tare/min_thrust_share", tare.min_thrust_share}};
+  for (const auto& p : tare_values) {
+    const std::string e = checkLiveParam("observer", p.first, "", 0, p.second);
+    if (!e.empty()) return e;
   }
   if (tare.force_frame != "world" && tare.force_frame != "body") {
     os << "`tare/force_frame` must be `world` or `body`, got `" << tare.force_frame << "`";

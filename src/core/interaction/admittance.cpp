@@ -32,6 +32,16 @@ Admittance::Admittance(const AdmittanceParams& params) : params_(params) {
   shaped_ = nominal_;
 }
 
+std::string Admittance::setParams(const AdmittanceParams& params) {
+  AdmittanceParams p = params;
+  p.shape_roll_pitch = params_.shape_roll_pitch;  // a property of the vehicle, not a setting
+  const std::string error = p.validate();
+  if (!error.empty()) return error;
+  params_ = p;
+  for (int i = 0; i < 6; ++i) axes_[i].setParameters(params_.mass(i), params_.damping(i), params_.stiffness(i));
+  return "";
+}
+
 void Admittance::setWrench(const Eigen::Vector3d& force_B, const Eigen::Vector3d& torque_B,
                            const Eigen::Matrix3d& R_W_B) {
   force_B_ = force_B;

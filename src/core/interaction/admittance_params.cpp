@@ -1,5 +1,7 @@
 #include "aerial_phri/interaction/admittance_params.h"
 
+#include "aerial_phri/common/live_param_table.h"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -8,38 +10,24 @@ namespace aerial_phri {
 
 namespace {
 
-std::string check(const char* key, int index, double v, double lo, bool open_lo, double hi = INFINITY,
-                  bool closed_hi = true) {
-  const bool ok = std::isfinite(v) && (open_lo ? v > lo : v >= lo) && (closed_hi ? v <= hi : v < hi);
-  if (ok) return "";
-  std::ostringstream os;
-  os << "`admittance/" << key;
-  if (index >= 0) os << "[" << index << "]";
-  os << "` must be ";
-  if (std::isinf(hi))
-    os << (open_lo ? "> " : ">= ") << lo;
-  else
-    os << "in " << (open_lo ? "(" : "[") << lo << ", " << hi << (closed_hi ? "]" : ")");
-  os << ", got " << v;
-  return os.str();
+// The range of admittance/<key>[index] from the shared table (live_param_table.h).
+std::string check(const char* key, int index, double v) {
+  return checkLiveParam("admittance", key, "admittance/", index, v);
 }
 
 }  // namespace
 
 std::string AdmittanceParams::validate() const {
+  // Ranges: include/aerial_phri/common/live_param_table.h (shared with cfg/Admittance.cfg).
   for (int i = 0; i < 6; ++i) {
     for (const std::string& e :
-         {check("mass", i, mass(i), 0.0, true), check("damping", i, damping(i), 0.0, false),
-          check("stiffness", i, stiffness(i), 0.0, false),
-          check("max_displacement", i, max_displacement(i), 0.0, true,
-                i < 3 ? INFINITY : M_PI / 2),
-          check("max_velocity", i, max_velocity(i), 0.0, true)})
+         {check("mass", i, mass(i)), check("damping", i, damping(i)), check("stiffness", i, stiffness(i)),
+          check("max_displacement", i, max_displacement(i)), check("max_velocity", i, max_velocity(i))})
       if (!e.empty()) return e;
   }
   for (const std::string& e :
-       {check("force_deadband", -1, force_deadband, 0.0, false),
-        check("torque_deadband", -1, torque_deadband, 0.0, false),
-        check("max_force", -1, max_force, 0.0, true), check("max_torque", -1, max_torque, 0.0, true)})
+       {check("force_deadband", 0, force_deadband), check("torque_deadband", 0, torque_deadband),
+        check("max_force", 0, max_force), check("max_torque", 0, max_torque)})
     if (!e.empty()) return e;
   if (force_deadband >= max_force) return "`admittance/force_deadband` must be < `admittance/max_force`";
   if (torque_deadband >= max_torque)
@@ -58,6 +46,18 @@ AdmittanceParams::Vector6d AdmittanceParams::dampingRatio() const {
     z(i) = c > 0.0 ? damping(i) / c : std::numeric_limits<double>::infinity();
   }
   return z;
+}
+
+double* AdmittanceParams::member(const std::string& key, int index) {
+  Vector6d* v = key == "mass" ? &mass : key == "damping" ? &damping : key == "stiffness" ? &stiffness
+              : key == "max_displacement" ? &max_displacement : key == "max_velocity" ? &max_velocity : nullptr;
+  if (v) return index >= 0 && index < 6 ? &(*v)(index) : nullptr;
+  if (index != 0) return nullptr;
+  if (key == "force_deadband") return &force_deadband;
+  if (key == "torque_deadband") return &torque_deadband;
+  if (key == "max_force") return &max_force;
+  if (key == "max_torque") return &max_torque;
+  return nullptr;
 }
 
 std::string AdmittanceParams::fromMap(const std::map<std::string, std::vector<double>>& values) {
@@ -97,7 +97,7 @@ std::string AdmittanceParams::fromMap(const std::map<std::string, std::vector<do
     const std::string e = vec6("damping_ratio", it->second, &zeta);
     if (!e.empty()) return e;
     for (int i = 0; i < 6; ++i) {
-      const std::string c = check("damping_ratio", i, zeta(i), 0.0, false);
+      const std::string c = check("damping_ratio", i, zeta(i));
       if (!c.empty()) return c;
     }
     setDampingRatio(zeta);
