@@ -29,7 +29,8 @@ add_message_files(FILES RotorSpeeds.msg Push.msg AttitudeThrust.msg ControllerSt
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # Live tuning (docs/live_tuning.md): cfg/*.cfg read their ranges from the one table the start-up
 # validation includes, include/aerial_phri/common/live_param_table.h (regenerated when it changes).
-set(LIVE_CFGS Admittance WrenchObserver)
+set(LIVE_CFGS Admittance WrenchObserver ControllerCascadedPid ControllerGeometric
+    ControllerFeedbackLinearization ControllerSuperTwisting)
 foreach(cfg ${LIVE_CFGS})
   list(APPEND LIVE_CFG_FILES cfg/${cfg}.cfg)
 endforeach()

@@ -84,3 +84,15 @@ def add_group(gen, group, level=1, header=HEADER):
                                      interval(r))
         hi = None if math.isinf(r["hi"]) else r["hi"]
         gen.add(name, double_t, level, desc, r["default"], r["lo"], hi)
+
+
+def generate_controller(law, config_name):
+    """The controller's .cfg for one law: that law's gains and the live reference limits."""
+    import sys
+    from dynamic_reconfigure.parameter_generator_catkin import ParameterGenerator, double_t
+    gen = ParameterGenerator()
+    add_group(gen, law)
+    add_group(gen, "reference_limits")
+    gen.add("apply_at", double_t, 2, "sim time, s, from which this request applies (at the first period boundary "
+            "at or after it); 0: the next period. Per request, not kept", 0.0, 0.0)
+    sys.exit(gen.generate("aerial_phri", "controller", config_name))

@@ -21,12 +21,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/control/controller_factory.cpp)
   set(AERIAL_PHRI_HAVE_LAWS TRUE)
   list(APPEND CONTROL_NODE_SOURCES src/nodes/multirotor_controller.cpp
        src/nodes/multirotor_controller_setup.cpp src/nodes/multirotor_controller_lifecycle.cpp
-       src/nodes/multirotor_controller_haptic.cpp)
+       src/nodes/multirotor_controller_haptic.cpp src/nodes/controller_live_tuning.cpp)
   list(APPEND CONTROL_NODELET_SOURCES src/nodes/multirotor_controller_nodelet.cpp)
 endif()
 add_library(aerial_phri_control_nodes ${CONTROL_NODE_SOURCES})
 target_link_libraries(aerial_phri_control_nodes PUBLIC aerial_phri_ros aerial_phri_core ${catkin_LIBRARIES})
-add_dependencies(aerial_phri_control_nodes ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(aerial_phri_control_nodes ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(aerial_phri_control_nodes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(CONTROL_EXECUTABLES trajectory_node)

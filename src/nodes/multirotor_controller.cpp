@@ -639,6 +639,7 @@ void MultirotorController::step(const ros::Time& stamp, const ControlState& x) {
   const double dt = have_step_ ? std::max(0.0, (stamp - step_stamp_).toSec()) : 0.0;
   have_step_ = true;
   step_stamp_ = stamp;
+  tuning_->applyDue(stamp, law_.get(), limits_.get());  // live changes at this period boundary
   if (mode_ == Mode::kBlind) {
     // Odometry is back after the blind failsafe: land from here.
     law_->reset();

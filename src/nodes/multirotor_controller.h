@@ -75,6 +75,7 @@
 #include "aerial_phri/interaction/hand_hold_detector.h"
 #include "aerial_phri/interaction/haptic_renderer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
+#include "controller_live_tuning.h"
 #include "lockstep_topic.h"
 #include "multirotor_controller_params.h"
 
@@ -184,6 +185,7 @@ class MultirotorController {
   std::unique_ptr<WrenchController> law_;
   std::unique_ptr<Allocator> allocator_;
   std::unique_ptr<ReferenceLimits> limits_;
+  std::unique_ptr<ControllerLiveTuning> tuning_;  // dynamic_reconfigure (docs/live_tuning.md)
   std::unique_ptr<LossOfControlMonitor> monitor_;
   std::unique_ptr<Geofence> geofence_;
   double geofence_yaw_ = 0.0;      // rad: heading held at the fence

@@ -178,6 +178,7 @@ MultirotorController::MultirotorController(ros::NodeHandle nh, ros::NodeHandle p
   if (!law_) throw std::runtime_error("`" + pnh.resolveName(params_.law) + "`: " + error);
   allocator_.reset(new Allocator(model_));
   limits_->setFullyActuated(!law_->isUnderactuated());
+  tuning_.reset(new ControllerLiveTuning(pnh, params_.law, *law_, limits_->params()));
   last_safe_command_ = Eigen::VectorXd::Zero(model_.n());
   answered_command_ = last_safe_command_;
   blind_command_ = last_safe_command_;

@@ -24,6 +24,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "aerial_phri/common/live_param_table.h"
 
@@ -44,9 +45,12 @@ class LiveTuning {
     std::string message;
   };
 
-  LiveTuning(std::string group, const Settings& current, NumberField number, FlagField flag = nullptr)
-      : group_(std::move(group)), current_(current), latest_(current), number_(std::move(number)),
+  /// groups: the table groups whose live rows are served (e.g. {"super_twisting", "reference_limits"}).
+  LiveTuning(std::vector<std::string> groups, const Settings& current, NumberField number, FlagField flag = nullptr)
+      : groups_(std::move(groups)), current_(current), latest_(current), number_(std::move(number)),
         flag_(std::move(flag)) {}
+  LiveTuning(const std::string& group, const Settings& current, NumberField number, FlagField flag = nullptr)
+      : LiveTuning(std::vector<std::string>{group}, current, std::move(number), std::move(flag)) {}
 
   /**
    * One request: numbers and flags by name; apply_at_ns: sim time (ns) of the first state the
@@ -60,10 +64,10 @@ class LiveTuning {
     std::ostringstream changed, refused_names;
     for (const auto& kv : numbers) {
       int index = 0;
-      const LiveParamRow* row = findLiveParamRowByName(group_, kv.first, &index);
+      const LiveParamRow* row = find(kv.first, &index);
       double* field = (row && row->live) ? number_(next, row->key, index) : nullptr;
       if (!field) {
-        r.message = "`" + kv.first + "` is not a live parameter of " + group_;
+        r.message = "`" + kv.first + "` is not a live parameter of " + groups_.front();
         return r;
       }
       if (*field != kv.second) changed << (changed.tellp() > 0 ? ", " : "") << kv.first << " " << *field << " -> " << kv.second;
@@ -73,7 +77,7 @@ class LiveTuning {
     for (const auto& kv : flags) {
       bool* field = flag_ ? flag_(next, kv.first) : nullptr;
       if (!field) {
-        r.message = "`" + kv.first + "` is not a live parameter of " + group_;
+        r.message = "`" + kv.first + "` is not a live parameter of " + groups_.front();
         return r;
       }
       if (*field != kv.second)
@@ -121,7 +125,7 @@ class LiveTuning {
   /// The value of `name` in latest(); NaN for an unknown name.
   double value(const std::string& name) const {
     int index = 0;
-    const LiveParamRow* row = findLiveParamRowByName(group_, name, &index);
+    const LiveParamRow* row = find(name, &index);
     Settings copy = latest_;
     double* field = row ? number_(copy, row->key, index) : nullptr;
     return field ? *field : std::nan("");
@@ -131,15 +135,20 @@ class LiveTuning {
     bool* field = flag_ ? flag_(copy, name) : nullptr;
     return field ? *field : false;
   }
-  const std::string& group() const { return group_; }
+  const std::vector<std::string>& groups() const { return groups_; }
 
  private:
+  const LiveParamRow* find(const std::string& name, int* index) const {
+    for (const std::string& g : groups_)
+      if (const LiveParamRow* row = findLiveParamRowByName(g, name, index)) return row;
+    return nullptr;
+  }
   struct Change {
     int64_t apply_at_ns;
     Settings settings;
     std::string note;
   };
-  std::string group_;
+  std::vector<std::string> groups_;
   Settings current_, latest_;
   NumberField number_;
   FlagField flag_;

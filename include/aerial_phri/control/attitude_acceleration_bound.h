@@ -37,6 +37,11 @@ class AttitudeAccelerationBound {
   }
 
   void reset() { since_motion_ = std::numeric_limits<double>::infinity(); }
+  /// Live tuning: new boxes, the time since the reference last moved kept.
+  void setBounds(const Eigen::Vector3d& moving, const Eigen::Vector3d& hold) {
+    moving_ = moving;
+    hold_ = hold;
+  }
 
  private:
   Eigen::Vector3d moving_, hold_;

@@ -29,6 +29,11 @@ class CascadedPidController : public WrenchController {
   std::string name() const override { return CascadedPidGains::kLaw; }
   bool isUnderactuated() const override { return true; }
   const CascadedPidGains& gains() const { return gains_; }
+  /// Live tuning (docs/live_tuning.md): gains from the next update() on; the law's state
+  /// (integrators, filters, adaptive gains) is kept. The caller validated them.
+  void setGains(const CascadedPidGains& gains) {
+    gains_ = gains;
+  }
   /// Last body-rate setpoint, rad/s, body.
   const Eigen::Vector3d& rateSetpoint() const { return rate_sp_; }
 

@@ -28,6 +28,14 @@ std::unique_ptr<WrenchController> makeController(const std::string& law_name,
                                                  const VehicleParams& model, const GainMap& gains,
                                                  std::string* error = nullptr);
 
+/// Live tuning (docs/live_tuning.md). The gains of `law` (every key, "<group>/<name>" -> values).
+GainMap controllerGains(const WrenchController& law);
+/// "" if `gains` (keys relative to "<law>/") are valid for the law named law_name, else the
+/// gains' validate() message naming the key.
+std::string checkControllerGains(const std::string& law_name, const GainMap& gains);
+/// Validates `gains` and sets them on `law` (its state is kept); "" or why refused (unchanged).
+std::string setControllerGains(WrenchController* law, const GainMap& gains);
+
 /// Scales the model's mass and inertia by factors (e.g. 0.8 = a model 20 % lighter).
 VehicleParams scaledModel(const VehicleParams& model, double mass_scale, double inertia_scale);
 

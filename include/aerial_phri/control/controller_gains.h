@@ -50,6 +50,8 @@ struct CascadedPidGains {
   std::string validate() const;
   /// Overwrites the members present in values; unknown keys and wrong sizes are errors.
   std::string fromMap(const GainMap& values);
+  /// Every key with its values (the inverse of fromMap).
+  GainMap toMap() const;
 };
 
 /**
@@ -80,6 +82,8 @@ struct GeometricGains {
 
   std::string validate() const;
   std::string fromMap(const GainMap& values);
+  /// Every key with its values (the inverse of fromMap).
+  GainMap toMap() const;
 };
 
 /**
@@ -125,6 +129,8 @@ struct FeedbackLinearizationGains {
   static FeedbackLinearizationGains table52();
   std::string validate() const;
   std::string fromMap(const GainMap& values);
+  /// Every key with its values (the inverse of fromMap).
+  GainMap toMap() const;
 };
 
 /**
@@ -167,6 +173,8 @@ struct SuperTwistingGains {
 
   std::string validate() const;
   std::string fromMap(const GainMap& values);
+  /// Every key with its values (the inverse of fromMap).
+  GainMap toMap() const;
 };
 
 }  // namespace aerial_phri

@@ -30,6 +30,12 @@ class FeedbackLinearizationController : public WrenchController {
   std::string name() const override { return FeedbackLinearizationGains::kLaw; }
   bool isUnderactuated() const override { return false; }
   const FeedbackLinearizationGains& gains() const { return gains_; }
+  /// Live tuning (docs/live_tuning.md): gains from the next update() on; the law's state
+  /// (integrators, filters, adaptive gains) is kept. The caller validated them.
+  void setGains(const FeedbackLinearizationGains& gains) {
+    gains_ = gains;
+    alpha_bound_.setBounds(gains.attitude_alpha_max, gains.attitude_alpha_max_hold);
+  }
 
   /// Integral of the position error, m s, world; of e_R, s, body.
   const Eigen::Vector3d& positionIntegral() const { return int_e_p_; }

@@ -33,6 +33,11 @@ class GeometricController : public WrenchController {
   std::string name() const override { return GeometricGains::kLaw; }
   bool isUnderactuated() const override { return true; }
   const GeometricGains& gains() const { return gains_; }
+  /// Live tuning (docs/live_tuning.md): gains from the next update() on; the law's state
+  /// (integrators, filters, adaptive gains) is kept. The caller validated them.
+  void setGains(const GeometricGains& gains) {
+    gains_ = gains;
+  }
   /// The commanded body angular acceleration Omega_c_dot of the last update, rad/s^2, body_c.
   const Eigen::Vector3d& commandedBodyAcceleration() const { return omega_dot_c_; }
 

@@ -53,6 +53,13 @@ class ReferenceLimits {
   uint64_t accepted() const { return accepted_; }
   uint64_t rejected() const { return rejected_; }
   const ReferenceLimitsParams& params() const { return params_; }
+  /// Live tuning (docs/live_tuning.md): new limits from the next accept() on (counters kept);
+  /// "" or validate()'s message (the old limits kept).
+  std::string setParams(const ReferenceLimitsParams& params) {
+    const std::string error = params.validate();
+    if (error.empty()) params_ = params;
+    return error;
+  }
 
  private:
   bool reject(const std::string& why);

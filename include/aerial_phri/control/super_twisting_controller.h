@@ -53,6 +53,12 @@ class SuperTwistingController : public WrenchController {
   std::string name() const override { return SuperTwistingGains::kLaw; }
   bool isUnderactuated() const override { return false; }
   const SuperTwistingGains& gains() const { return gains_; }
+  /// Live tuning (docs/live_tuning.md): gains from the next update() on; the law's state
+  /// (integrators, filters, adaptive gains) is kept. The caller validated them.
+  void setGains(const SuperTwistingGains& gains) {
+    gains_ = gains;
+    alpha_bound_.setBounds(gains.attitude_alpha_max, gains.attitude_alpha_max_hold);
+  }
 
   /// Last sliding variables: position (m/s, world), attitude (rad/s, body).
   const Eigen::Vector3d& slidingPosition() const { return s_p_; }

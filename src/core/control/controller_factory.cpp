@@ -34,6 +34,54 @@ std::unique_ptr<WrenchController> build(const VehicleParams& model, const GainMa
 
 }  // namespace
 
+namespace {
+
+template <class Gains>
+std::string checkGains(const GainMap& values) {
+  Gains g;
+  const std::string e = g.fromMap(values);
+  return e.empty() ? g.validate() : e;
+}
+
+template <class Gains, class Law>
+bool trySet(WrenchController* law, const GainMap& values, std::string* error) {
+  Law* l = dynamic_cast<Law*>(law);
+  if (!l) return false;
+  Gains g = l->gains();
+  *error = g.fromMap(values);
+  if (error->empty()) *error = g.validate();
+  if (error->empty()) l->setGains(g);
+  return true;
+}
+
+}  // namespace
+
+GainMap controllerGains(const WrenchController& law) {
+  if (auto* l = dynamic_cast<const CascadedPidController*>(&law)) return l->gains().toMap();
+  if (auto* l = dynamic_cast<const GeometricController*>(&law)) return l->gains().toMap();
+  if (auto* l = dynamic_cast<const FeedbackLinearizationController*>(&law)) return l->gains().toMap();
+  if (auto* l = dynamic_cast<const SuperTwistingController*>(&law)) return l->gains().toMap();
+  return GainMap();
+}
+
+std::string checkControllerGains(const std::string& law_name, const GainMap& gains) {
+  if (law_name == CascadedPidGains::kLaw) return checkGains<CascadedPidGains>(gains);
+  if (law_name == GeometricGains::kLaw) return checkGains<GeometricGains>(gains);
+  if (law_name == FeedbackLinearizationGains::kLaw) return checkGains<FeedbackLinearizationGains>(gains);
+  if (law_name == SuperTwistingGains::kLaw) return checkGains<SuperTwistingGains>(gains);
+  return "unknown law `" + law_name + "`";
+}
+
+std::string setControllerGains(WrenchController* law, const GainMap& gains) {
+  std::string e;
+  if (trySet<CascadedPidGains, CascadedPidController>(law, gains, &e) ||
+      trySet<GeometricGains, GeometricController>(law, gains, &e) ||
+      trySet<FeedbackLinearizationGains, FeedbackLinearizationController>(law, gains, &e) ||
+      trySet<SuperTwistingGains, SuperTwistingController>(law, gains, &e))
+    return e;
+  return "this law has no live gains";
+}
+
 std::vector<std::string> controllerLawNames() {
   return {CascadedPidGains::kLaw, GeometricGains::kLaw, FeedbackLinearizationGains::kLaw,
           SuperTwistingGains::kLaw};

@@ -1,5 +1,7 @@
 #include "aerial_phri/control/controller_gains.h"
 
+#include "aerial_phri/common/live_param_table.h"
+
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -20,12 +22,15 @@ struct Key {
   double hi;
 };
 
-Key vec(const char* name, Eigen::Vector3d& v, double lo, bool lo_strict, double hi) {
-  return Key{name, v.data(), 3, lo, lo_strict, hi};
+// The range of <law>/<name> from the shared table (include/aerial_phri/common/live_param_table.h,
+// also read by the dynamic_reconfigure .cfg files). A key missing there refuses every value.
+Key withRange(const char* law, const char* name, double* data, int size) {
+  const LiveParamRow* row = findLiveParamRow(law, name, 0);
+  if (!row) return Key{name, data, size, INFINITY, true, -INFINITY};
+  return Key{name, data, size, row->lo, row->lo_open, row->hi};
 }
-Key scalar(const char* name, double& v, double lo, bool lo_strict, double hi) {
-  return Key{name, &v, 1, lo, lo_strict, hi};
-}
+Key vec(const char* law, const char* name, Eigen::Vector3d& v) { return withRange(law, name, v.data(), 3); }
+Key scalar(const char* law, const char* name, double& v) { return withRange(law, name, &v, 1); }
 
 std::string checkKeys(const char* law, const std::vector<Key>& keys) {
   for (const Key& k : keys) {
@@ -71,77 +76,81 @@ std::string readKeys(const char* law, const std::vector<Key>& keys, const GainMa
   return checkKeys(law, keys);
 }
 
-constexpr double kBig = 1e6;
-
 std::vector<Key> keysOf(CascadedPidGains& g) {
-  return {vec("position/kp", g.position_kp, 0, true, 1e3),
-          vec("position/v_max", g.velocity_max, 0, true, 100),
-          vec("velocity/kp", g.velocity_kp, 0, true, 1e3),
-          vec("velocity/ki", g.velocity_ki, 0, false, 1e3),
-          vec("velocity/kd", g.velocity_kd, 0, false, 10),
-          scalar("velocity/d_cutoff", g.velocity_d_cutoff, 0, true, 1e4),
-          vec("velocity/i_limit", g.velocity_i_limit, 0, false, 100),
-          scalar("velocity/max_tilt", g.max_tilt, 0, true, 1.2),
-          vec("attitude/kp", g.attitude_kp, 0, true, 1e3),
-          vec("attitude/rate_max", g.rate_max, 0, true, 100),
-          vec("rate/kp", g.rate_kp, 0, true, 1e4),
-          vec("rate/ki", g.rate_ki, 0, false, 1e4),
-          vec("rate/kd", g.rate_kd, 0, false, 10),
-          scalar("rate/d_cutoff", g.rate_d_cutoff, 0, true, 1e4),
-          vec("rate/i_limit", g.rate_i_limit, 0, false, 1e3)};
+  return {vec(g.kLaw, "position/kp", g.position_kp),
+          vec(g.kLaw, "position/v_max", g.velocity_max),
+          vec(g.kLaw, "velocity/kp", g.velocity_kp),
+          vec(g.kLaw, "velocity/ki", g.velocity_ki),
+          vec(g.kLaw, "velocity/kd", g.velocity_kd),
+          scalar(g.kLaw, "velocity/d_cutoff", g.velocity_d_cutoff),
+          vec(g.kLaw, "velocity/i_limit", g.velocity_i_limit),
+          scalar(g.kLaw, "velocity/max_tilt", g.max_tilt),
+          vec(g.kLaw, "attitude/kp", g.attitude_kp),
+          vec(g.kLaw, "attitude/rate_max", g.rate_max),
+          vec(g.kLaw, "rate/kp", g.rate_kp),
+          vec(g.kLaw, "rate/ki", g.rate_ki),
+          vec(g.kLaw, "rate/kd", g.rate_kd),
+          scalar(g.kLaw, "rate/d_cutoff", g.rate_d_cutoff),
+          vec(g.kLaw, "rate/i_limit", g.rate_i_limit)};
 }
 
 std::vector<Key> keysOf(GeometricGains& g) {
-  return {vec("position/kp", g.position_kp, 0, true, 1e3),
-          vec("position/kd", g.position_kd, 0, true, 1e3),
-          vec("position/ki", g.position_ki, 0, false, 1e3),
-          vec("position/i_limit", g.position_i_limit, 0, false, 100),
-          vec("position/i_band", g.position_i_band, 0, true, 100),
-          vec("position/i_v_band", g.position_i_v_band, 0, true, 100),
-          scalar("position/max_tilt", g.max_tilt, 0, true, 1.2),
-          vec("attitude/kp", g.attitude_kp, 0, true, 1e5),
-          vec("attitude/kd", g.attitude_kd, 0, true, 1e4)};
+  return {vec(g.kLaw, "position/kp", g.position_kp),
+          vec(g.kLaw, "position/kd", g.position_kd),
+          vec(g.kLaw, "position/ki", g.position_ki),
+          vec(g.kLaw, "position/i_limit", g.position_i_limit),
+          vec(g.kLaw, "position/i_band", g.position_i_band),
+          vec(g.kLaw, "position/i_v_band", g.position_i_v_band),
+          scalar(g.kLaw, "position/max_tilt", g.max_tilt),
+          vec(g.kLaw, "attitude/kp", g.attitude_kp),
+          vec(g.kLaw, "attitude/kd", g.attitude_kd)};
 }
 
 std::vector<Key> keysOf(FeedbackLinearizationGains& g) {
-  return {vec("position/kp", g.position_kp, 0, true, 1e4),
-          vec("position/kd", g.position_kd, 0, true, 1e3),
-          vec("position/ki", g.position_ki, 0, false, 1e4),
-          vec("position/i_limit", g.position_i_limit, 0, false, 100),
-          vec("position/v_max", g.position_v_max, 0, true, 100),
-          vec("position/a_max", g.position_a_max, 0, true, 1e3),
-          vec("attitude/kp", g.attitude_kp, 0, true, 1e5),
-          vec("attitude/kd", g.attitude_kd, 0, true, 1e4),
-          vec("attitude/ki", g.attitude_ki, 0, false, 1e5),
-          vec("attitude/i_limit", g.attitude_i_limit, 0, false, 1e3),
-          vec("attitude/i_band", g.attitude_i_band, 0, true, 10),
-          vec("attitude/alpha_max", g.attitude_alpha_max, 0, true, 1e4),
-          vec("attitude/alpha_max_hold", g.attitude_alpha_max_hold, 0, true, 1e4)};
+  return {vec(g.kLaw, "position/kp", g.position_kp),
+          vec(g.kLaw, "position/kd", g.position_kd),
+          vec(g.kLaw, "position/ki", g.position_ki),
+          vec(g.kLaw, "position/i_limit", g.position_i_limit),
+          vec(g.kLaw, "position/v_max", g.position_v_max),
+          vec(g.kLaw, "position/a_max", g.position_a_max),
+          vec(g.kLaw, "attitude/kp", g.attitude_kp),
+          vec(g.kLaw, "attitude/kd", g.attitude_kd),
+          vec(g.kLaw, "attitude/ki", g.attitude_ki),
+          vec(g.kLaw, "attitude/i_limit", g.attitude_i_limit),
+          vec(g.kLaw, "attitude/i_band", g.attitude_i_band),
+          vec(g.kLaw, "attitude/alpha_max", g.attitude_alpha_max),
+          vec(g.kLaw, "attitude/alpha_max_hold", g.attitude_alpha_max_hold)};
 }
 
 std::vector<Key> keysOf(SuperTwistingGains& g) {
-  return {vec("position/lambda", g.position_lambda, 0, true, 1e3),
-          vec("position/kp", g.position_kp, 0, false, 1e3),
-          vec("position/k1_init", g.position_k1_init, 0, true, kBig),
-          vec("position/k1_min", g.position_k1_min, 0, true, kBig),
-          vec("position/k1_max", g.position_k1_max, 0, true, kBig),
-          vec("position/omega", g.position_omega, 0, true, kBig),
-          vec("position/gamma", g.position_gamma, 0, true, kBig),
-          vec("position/epsilon", g.position_epsilon, 0, true, kBig),
-          vec("position/mu", g.position_mu, 0, true, 10),
-          vec("position/v_max", g.position_v_max, 0, true, 100),
-          vec("position/a_max", g.position_a_max, 0, true, 1e3),
-          vec("attitude/lambda", g.attitude_lambda, 0, true, 1e3),
-          vec("attitude/kp", g.attitude_kp, 0, false, 1e3),
-          vec("attitude/k1_init", g.attitude_k1_init, 0, true, kBig),
-          vec("attitude/k1_min", g.attitude_k1_min, 0, true, kBig),
-          vec("attitude/k1_max", g.attitude_k1_max, 0, true, kBig),
-          vec("attitude/omega", g.attitude_omega, 0, true, kBig),
-          vec("attitude/gamma", g.attitude_gamma, 0, true, kBig),
-          vec("attitude/epsilon", g.attitude_epsilon, 0, true, kBig),
-          vec("attitude/mu", g.attitude_mu, 0, true, 10),
-          vec("attitude/alpha_max", g.attitude_alpha_max, 0, true, 1e4),
-          vec("attitude/alpha_max_hold", g.attitude_alpha_max_hold, 0, true, 1e4)};
+  return {vec(g.kLaw, "position/lambda", g.position_lambda),
+          vec(g.kLaw, "position/kp", g.position_kp),
+          vec(g.kLaw, "position/k1_init", g.position_k1_init),
+          vec(g.kLaw, "position/k1_min", g.position_k1_min),
+          vec(g.kLaw, "position/k1_max", g.position_k1_max),
+          vec(g.kLaw, "position/omega", g.position_omega),
+          vec(g.kLaw, "position/gamma", g.position_gamma),
+          vec(g.kLaw, "position/epsilon", g.position_epsilon),
+          vec(g.kLaw, "position/mu", g.position_mu),
+          vec(g.kLaw, "position/v_max", g.position_v_max),
+          vec(g.kLaw, "position/a_max", g.position_a_max),
+          vec(g.kLaw, "attitude/lambda", g.attitude_lambda),
+          vec(g.kLaw, "attitude/kp", g.attitude_kp),
+          vec(g.kLaw, "attitude/k1_init", g.attitude_k1_init),
+          vec(g.kLaw, "attitude/k1_min", g.attitude_k1_min),
+          vec(g.kLaw, "attitude/k1_max", g.attitude_k1_max),
+          vec(g.kLaw, "attitude/omega", g.attitude_omega),
+          vec(g.kLaw, "attitude/gamma", g.attitude_gamma),
+          vec(g.kLaw, "attitude/epsilon", g.attitude_epsilon),
+          vec(g.kLaw, "attitude/mu", g.attitude_mu),
+          vec(g.kLaw, "attitude/alpha_max", g.attitude_alpha_max),
+          vec(g.kLaw, "attitude/alpha_max_hold", g.attitude_alpha_max_hold)};
+}
+
+GainMap mapOf(const std::vector<Key>& keys) {
+  GainMap out;
+  for (const Key& k : keys) out[k.name] = std::vector<double>(k.data, k.data + k.size);
+  return out;
 }
 
 // Ordering constraints k1_min <= k1_init <= k1_max, per axis.
@@ -160,6 +169,10 @@ std::string checkK1Order(const char* group, const Eigen::Vector3d& k_min,
 
 }  // namespace
 
+GainMap CascadedPidGains::toMap() const {
+  CascadedPidGains copy = *this;
+  return mapOf(keysOf(copy));
+}
 std::string CascadedPidGains::validate() const {
   CascadedPidGains copy = *this;
   return checkKeys(kLaw, keysOf(copy));
@@ -168,6 +181,10 @@ std::string CascadedPidGains::fromMap(const GainMap& values) {
   return readKeys(kLaw, keysOf(*this), values);
 }
 
+GainMap GeometricGains::toMap() const {
+  GeometricGains copy = *this;
+  return mapOf(keysOf(copy));
+}
 std::string GeometricGains::validate() const {
   GeometricGains copy = *this;
   return checkKeys(kLaw, keysOf(copy));
@@ -188,6 +205,10 @@ FeedbackLinearizationGains FeedbackLinearizationGains::table52() {
   g.attitude_ki = Eigen::Vector3d(4, 8, 5);
   return g;
 }
+GainMap FeedbackLinearizationGains::toMap() const {
+  FeedbackLinearizationGains copy = *this;
+  return mapOf(keysOf(copy));
+}
 std::string FeedbackLinearizationGains::validate() const {
   FeedbackLinearizationGains copy = *this;
   return checkKeys(kLaw, keysOf(copy));
@@ -196,6 +217,10 @@ std::string FeedbackLinearizationGains::fromMap(const GainMap& values) {
   return readKeys(kLaw, keysOf(*this), values);
 }
 
+GainMap SuperTwistingGains::toMap() const {
+  SuperTwistingGains copy = *this;
+  return mapOf(keysOf(copy));
+}
 std::string SuperTwistingGains::validate() const {
   SuperTwistingGains copy = *this;
   std::string e = checkKeys(kLaw, keysOf(copy));

@@ -1,5 +1,7 @@
 #include "aerial_phri/control/reference_limits.h"
 
+#include "aerial_phri/common/live_param_table.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -18,26 +20,22 @@ std::string number(double v) {
 }  // namespace
 
 std::string ReferenceLimitsParams::validate() const {
+  // Ranges: include/aerial_phri/common/live_param_table.h (shared with the controller's .cfg).
+  auto check = [](const char* key, int i, double v) {
+    return checkLiveParam("reference_limits", key, "reference_limits/", i, v);
+  };
   for (int i = 0; i < 3; ++i) {
+    for (const std::string& e : {check("workspace_min", i, workspace_min_W(i)), check("workspace_max", i, workspace_max_W(i))})
+      if (!e.empty()) return e;
     const std::string idx = "[" + std::to_string(i) + "]";
-    if (!std::isfinite(workspace_min_W(i)) || std::abs(workspace_min_W(i)) > 1e4)
-      return "`reference_limits/workspace_min" + idx + "` must be in [-1e4, 1e4] m, got " +
-             number(workspace_min_W(i));
-    if (!std::isfinite(workspace_max_W(i)) || std::abs(workspace_max_W(i)) > 1e4)
-      return "`reference_limits/workspace_max" + idx + "` must be in [-1e4, 1e4] m, got " +
-             number(workspace_max_W(i));
     if (!(workspace_min_W(i) < workspace_max_W(i)))
       return "`reference_limits/workspace_min" + idx + "` (" + number(workspace_min_W(i)) +
              ") must be < `reference_limits/workspace_max" + idx + "` (" +
              number(workspace_max_W(i)) + ")";
   }
-  if (!std::isfinite(max_speed) || max_speed <= 0.0 || max_speed > 100.0)
-    return "`reference_limits/max_speed` must be in (0, 100] m/s, got " + number(max_speed);
-  if (!std::isfinite(max_acceleration) || max_acceleration <= 0.0 || max_acceleration > 1000.0)
-    return "`reference_limits/max_acceleration` must be in (0, 1000] m/s^2, got " +
-           number(max_acceleration);
-  if (!std::isfinite(max_tilt) || max_tilt <= 0.0 || max_tilt > M_PI)
-    return "`reference_limits/max_tilt` must be in (0, pi] rad, got " + number(max_tilt);
+  for (const std::string& e : {check("max_speed", 0, max_speed), check("max_acceleration", 0, max_acceleration),
+                               check("max_tilt", 0, max_tilt)})
+    if (!e.empty()) return e;
   return "";
 }
 

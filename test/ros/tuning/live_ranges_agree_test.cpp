@@ -7,11 +7,18 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include <aerial_phri/AdmittanceConfig.h>
+#include <aerial_phri/ControllerCascadedPidConfig.h>
+#include <aerial_phri/ControllerFeedbackLinearizationConfig.h>
+#include <aerial_phri/ControllerGeometricConfig.h>
+#include <aerial_phri/ControllerSuperTwistingConfig.h>
 #include <aerial_phri/WrenchObserverConfig.h>
+
+#include "controller_live_tuning.h"
 
 #include "aerial_phri/common/live_param_table.h"
 #include "aerial_phri/common/live_tuning.h"
@@ -27,63 +34,104 @@ std::map<std::string, double> doubles(const dynamic_reconfigure::Config& c) {
   return out;
 }
 
+// True if `message` refuses a value by the range of the key `where` names (not by another rule,
+// such as super-twisting's k1_min <= k1_init <= k1_max or a deadband below its limit).
+bool rangeRefusal(const std::string& message, const std::string& where) {
+  const auto at = message.find(where);
+  if (at == std::string::npos) return false;
+  for (const char* phrase : {"must be >", "must be in", "must be <=", "must be finite"})
+    if (message.find(phrase, at) != std::string::npos) return true;
+  return false;
+}
+
+// prefix: how the validation names a key of each group ("admittance/", "", "<law>/", ...).
 template <class Settings>
-void checkAgreement(const std::string& group, const dynamic_reconfigure::ConfigDescription& descr,
-                    const Settings& base, int expected_count) {
+void checkAgreement(const std::vector<std::string>& groups, const std::map<std::string, std::string>& prefix,
+                    const dynamic_reconfigure::ConfigDescription& descr, const Settings& base, int expected_count) {
   const auto lo = doubles(descr.min), hi = doubles(descr.max);
   auto member = [](Settings& s, const std::string& key, int i) { return s.member(key, i); };
   int checked = 0;
   for (const auto& kv : lo) {
     const std::string& name = kv.first;
     if (name == "apply_at") continue;
-    SCOPED_TRACE(group + " " + name);
+    SCOPED_TRACE(groups.front() + " " + name);
     int index = -1;
-    const LiveParamRow* row = findLiveParamRowByName(group, name, &index);
+    const LiveParamRow* row = nullptr;
+    for (const std::string& g : groups)
+      if (!row) row = findLiveParamRowByName(g, name, &index);
     ASSERT_NE(row, nullptr) << "served but not in live_param_table.h";
     ASSERT_TRUE(row->live);
     // The served bounds are the table's.
     EXPECT_EQ(kv.second, row->lo);
     EXPECT_EQ(hi.at(name), row->hi);
-    const std::string where = "`" + std::string(group == "admittance" ? "admittance/" : "") + row->key;
+    const std::string where = "`" + prefix.at(row->group) + row->key;
     auto request = [&](double v) {
-      LiveTuning<Settings> t(group, base, member);
+      LiveTuning<Settings> t(groups, base, member);
       return t.request({{name, v}}, {}, 0);
     };
-    // Just outside each finite bound: refused by the validation, which names the key.
-    const double eps_lo = 1e-9 * std::max(1.0, std::abs(row->lo));
-    auto r = request(row->lo - eps_lo);
+    // Just outside each finite bound: refused by the validation's range of this key.
+    auto r = request(row->lo - 1e-9 * std::max(1.0, std::abs(row->lo)));
     EXPECT_FALSE(r.accepted) << r.message;
-    EXPECT_NE(r.message.find(where), std::string::npos) << r.message;
-    // The lower end: accepted iff closed.
+    EXPECT_TRUE(rangeRefusal(r.message, where)) << r.message;
+    // The bound itself: an open end refused by the range, a closed one not.
     r = request(row->lo);
-    EXPECT_EQ(r.accepted, !row->lo_open) << r.message;
+    if (row->lo_open) EXPECT_TRUE(!r.accepted && rangeRefusal(r.message, where)) << r.message;
+    else EXPECT_TRUE(r.accepted || !rangeRefusal(r.message, where)) << r.message;
     if (std::isfinite(row->hi)) {
       r = request(row->hi + 1e-9 * std::max(1.0, std::abs(row->hi)));
       EXPECT_FALSE(r.accepted) << r.message;
-      EXPECT_NE(r.message.find(where), std::string::npos) << r.message;
+      EXPECT_TRUE(rangeRefusal(r.message, where)) << r.message;
       r = request(row->hi);
-      EXPECT_EQ(r.accepted, !row->hi_open) << r.message;
+      if (row->hi_open) EXPECT_TRUE(!r.accepted && rangeRefusal(r.message, where)) << r.message;
+      else EXPECT_TRUE(r.accepted || !rangeRefusal(r.message, where)) << r.message;
     }
     ++checked;
   }
-  // Every live row of the table is served.
+  // Every live row of the groups is served.
   int live = 0;
   for (std::size_t i = 0; i < liveParamRowCount(); ++i)
-    if (group == liveParamRows()[i].group && liveParamRows()[i].live) live += liveParamRows()[i].count;
+    for (const std::string& g : groups)
+      if (g == liveParamRows()[i].group && liveParamRows()[i].live) live += liveParamRows()[i].count;
   EXPECT_EQ(checked, live);
   EXPECT_EQ(checked, expected_count);
-  std::printf("[live_ranges_agree] %s: %d served ranges agree with the YAML validation\n", group.c_str(), checked);
+  std::printf("[live_ranges_agree] %s: %d served ranges agree with the YAML validation\n", groups.front().c_str(),
+              checked);
+}
+
+template <class Settings>
+void checkAgreement(const std::string& group, const std::string& prefix,
+                    const dynamic_reconfigure::ConfigDescription& descr, const Settings& base, int expected_count) {
+  checkAgreement<Settings>(std::vector<std::string>{group}, {{group, prefix}}, descr, base, expected_count);
+}
+
+template <class Gains>
+void checkController(const dynamic_reconfigure::ConfigDescription& descr, int gain_count) {
+  ControllerLiveSettings s;
+  s.law = Gains::kLaw;
+  s.gains = Gains().toMap();
+  checkAgreement<ControllerLiveSettings>({Gains::kLaw, "reference_limits"},
+                                         {{Gains::kLaw, std::string(Gains::kLaw) + "/"},
+                                          {"reference_limits", "reference_limits/"}},
+                                         descr, s, gain_count + 3);
 }
 
 TEST(LiveRangesAgree, Admittance) {
-  checkAgreement("admittance", aerial_phri::AdmittanceConfig::__getDescriptionMessage__(), AdmittanceParams(),
+  checkAgreement("admittance", "admittance/", aerial_phri::AdmittanceConfig::__getDescriptionMessage__(), AdmittanceParams(),
                  6 * 5 + 4);
 }
 
 TEST(LiveRangesAgree, WrenchObserver) {
   WrenchObserverParams p;
   p.tare.automatic = false;  // the hold-time rule (5 time constants) is not a range
-  checkAgreement("observer", aerial_phri::WrenchObserverConfig::__getDescriptionMessage__(), p, 12);
+  checkAgreement("observer", "", aerial_phri::WrenchObserverConfig::__getDescriptionMessage__(), p, 12);
+}
+
+TEST(LiveRangesAgree, Controller) {
+  checkController<CascadedPidGains>(aerial_phri::ControllerCascadedPidConfig::__getDescriptionMessage__(), 39);
+  checkController<GeometricGains>(aerial_phri::ControllerGeometricConfig::__getDescriptionMessage__(), 25);
+  checkController<FeedbackLinearizationGains>(
+      aerial_phri::ControllerFeedbackLinearizationConfig::__getDescriptionMessage__(), 39);
+  checkController<SuperTwistingGains>(aerial_phri::ControllerSuperTwistingConfig::__getDescriptionMessage__(), 66);
 }
 
 }  // namespace

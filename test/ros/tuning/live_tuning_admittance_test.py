@@ -9,7 +9,8 @@ within 5 % of F/K (the admittance integrates the observer's estimate of the push
 Refused changes: K_x = -5, M_x = 0 (mass > 0) and force_deadband = 60 (>= max_force) are refused,
 the reply reports the old value (K_x 20), a warning names the parameter and the number, and the
 offset stays at 75 mm; the observer refuses momentum_gain_fx = 2000 ((0, 1000] rad/s) and
-reports the old 0.8."""
+reports the old 0.8; the controller (super_twisting) refuses position_lambda_x = -1 (reports the
+YAML's 6) and accepts reference_max_speed = 4 m/s."""
 import math
 import subprocess
 import sys
@@ -66,6 +67,9 @@ class LiveTuningAdmittance(unittest.TestCase):
         t_bad = tuner.last_stamp
         obs = reply_values(rospy.ServiceProxy(ns + "/observer/set_parameters", Reconfigure)(
             config_msg({"momentum_gain_fx": 2000.0})))
+        ctrl_srv = rospy.ServiceProxy(ns + "/controller/set_parameters", Reconfigure)
+        ctrl_bad = reply_values(ctrl_srv(config_msg({"position_lambda_x": -1.0})))
+        ctrl_ok = reply_values(ctrl_srv(config_msg({"reference_max_speed": 4.0})))
         self.assertTrue(wait_sim(tuner, t_bad + 4.0))
         kept, kept_v = tuner.offset_x(t_bad + 2.0, t_bad + 4.0)
         time.sleep(0.5)  # the last warnings reach /rosout
@@ -80,6 +84,8 @@ class LiveTuningAdmittance(unittest.TestCase):
               "mm within 5 %%)" % (t_bad, refused["K_x"]["K_x"], refused["M_x"]["M_x"],
                                    refused["force_deadband"]["force_deadband"], obs["momentum_gain_fx"],
                                    1e3 * kept, 1e3 * F / 20))
+        print("[live_tuning] controller (super_twisting): position_lambda_x -1 -> reply %g (YAML 6); "
+              "reference_max_speed 4 -> reply %g" % (ctrl_bad["position_lambda_x"], ctrl_ok["reference_max_speed"]))
         named = [w for w in warnings if "K_x = -5 refused" in w]
         print("[live_tuning] warning: %s" % (named[0] if named else "(none)"))
 
@@ -89,6 +95,10 @@ class LiveTuningAdmittance(unittest.TestCase):
         self.assertEqual(refused["M_x"]["M_x"], 3.0)
         self.assertEqual(refused["force_deadband"]["force_deadband"], 0.3)
         self.assertEqual(obs["momentum_gain_fx"], 0.8)
+        self.assertEqual(ctrl_bad["position_lambda_x"], 6.0)
+        self.assertEqual(ctrl_ok["reference_max_speed"], 4.0)
+        self.assertTrue(any("position_lambda_x = -1 refused: `super_twisting/position/lambda[0]` must be > 0, got -1"
+                            in w for w in warnings))
         self.assertLess(abs(kept - F / 20) / (F / 20), 0.05)
         self.assertTrue(named, "no warning naming K_x = -5")
         self.assertIn("`admittance/stiffness[0]` must be >= 0, got -5; keeping K_x = 20", named[0])
