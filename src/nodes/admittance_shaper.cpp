@@ -141,6 +141,7 @@ bool AdmittanceShaper::onCompliant(std_srvs::SetBool::Request& req, std_srvs::Se
   // Through the live settings (applied at the next period boundary, as a dynamic_reconfigure
   // `compliant` change), so the two ways of switching never disagree.
   tuning_->request({}, {{"compliant", static_cast<bool>(req.data)}}, 0);
+  tuning_server_->publishUpdate();
   res.success = true;
   res.message = req.data ? "compliant" : "stiff (the displacement decays to the nominal reference)";
   ROS_INFO("admittance %s: %s", ns_.c_str(), res.message.c_str());

@@ -53,7 +53,7 @@ using live_table_constants::kHalfPi;
 using live_table_constants::kInf;
 using live_table_constants::kPi;
 // clang-format off
-constexpr LiveParamRow kRows[] = {
+inline constexpr LiveParamRow kRows[] = {  // inline: one copy, so row pointers compare across libraries
 // TABLE BEGIN
 {"admittance", "mass", "M", 0, 3, 0.0, true, kInf, false, 3.0, "kg", true, "x y z roll pitch yaw", "admittance mass along the world axis"},
 {"admittance", "mass", "M", 3, 3, 0.0, true, kInf, false, 0.2, "kg m^2", true, "x y z roll pitch yaw", "admittance inertia about the shaped body axis"},
