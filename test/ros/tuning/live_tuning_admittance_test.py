@@ -11,7 +11,7 @@ the reply reports the old value (K_x 20), a warning names the parameter and the 
 offset stays at 75 mm; the observer refuses momentum_gain_fx = 2000 ((0, 1000] rad/s) and
 reports the old 0.8; the controller (super_twisting) refuses position_lambda_x = -1 (reports the
 YAML's 6) and accepts reference_max_speed = 4 m/s."""
-import math
+import os
 import subprocess
 import sys
 import time
@@ -52,9 +52,13 @@ class LiveTuningAdmittance(unittest.TestCase):
 
         self.assertTrue(wait_sim(tuner, 20.0), "the flight did not reach 20 s")
         before, before_v = tuner.offset_x(18.0, 20.0)
-        # The README's command, as a person types it (the sim runs on meanwhile).
+        # The README's command, as a person types it (the sim runs on meanwhile). dynparam starts
+        # with `#!/usr/bin/env python3`: put Debian's python3 (with the ROS modules) first, as on
+        # a plain Debian 12 (a PATH may list another python3 before it).
+        env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
         out = subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "set", ns + "/admittance", "K_x", "20"],
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60, universal_newlines=True)
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60, universal_newlines=True,
+                             env=env)
         t_set = tuner.last_stamp
         self.assertEqual(out.returncode, 0, "dynparam set failed: " + out.stdout)
         self.assertTrue(wait_sim(tuner, t_set + 8.0))
