@@ -61,7 +61,7 @@ def fly(tmp, run):
         text = f.read()
     if tuner.last_stamp < T_END - 0.01:
         raise AssertionError("run %d reached only t = %.3f s; launch log:\n%s" % (run, tuner.last_stamp, text[-3000:]))
-    applied = re.findall(r"admittance /hex: live change applied at t = ([0-9.]+) s: (.*)", text)
+    applied = re.findall(r"admittance /hex: live change applied at t = ([0-9.]+) s: ([^\x1b\n]*)", text)
     return tuner, applied, time.time() - wall0
 
 
@@ -89,7 +89,7 @@ class LiveTuningIdentical(unittest.TestCase):
             s15, _ = a.offset_x(15.5, 16.0)
             s20, _ = a.offset_x(19.5, 20.0)
             s24, _ = a.offset_x(23.5, 23.9)
-            print("[live_tuning_identical] shaped offset: %.2f mm before 16 s (K_x 30: F/K %.1f mm), %.2f mm at "
+            print("[live_tuning_identical] shaped offset: %.2f mm at 15.5-16 s (K_x 30, rising towards F/K %.1f mm), %.2f mm at "
                   "19.5-20 s (K_x 20: F/K %.1f mm), %.2f mm at 23.5-23.9 s (K_x 45: F/K %.1f mm)" %
                   (1e3 * s15, 1e3 * 1.5 / 30, 1e3 * s20, 1e3 * 1.5 / 20, 1e3 * s24, 1e3 * 1.5 / 45))
             self.assertGreater(s20, s15 + 0.01, "K_x 20 did not increase the offset")

@@ -54,12 +54,16 @@ class LockstepTuner(object):
         self.last_stamp = -1.0
         big = dict(queue_size=None, buff_size=2 ** 24, tcp_nodelay=True)
         self.ack_pub = rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100, tcp_nodelay=True)
-        self.subs = [rospy.Subscriber(ns + "/" + t, rospy.AnyMsg, lambda m, t=t: self.on_raw(t, m), **big)
-                     for t in raw_topics]
-        self.subs += [
-            rospy.Subscriber(ns + "/reference/nominal", MultiDOFJointTrajectory, lambda m: self.on_ref(self.nom, m), **big),
-            rospy.Subscriber(ns + "/reference", MultiDOFJointTrajectory, lambda m: self.on_ref(self.ref, m), **big),
-            rospy.Subscriber(ns + "/odometry", Odometry, self.on_odom, **big)]
+        # One subscription per topic (rospy shares one per topic and process, with the first
+        # subscriber's type): raw bytes, deserialized here where the content is needed.
+        typed = {"reference/nominal": (MultiDOFJointTrajectory, lambda m: self.on_ref(self.nom, m)),
+                 "reference": (MultiDOFJointTrajectory, lambda m: self.on_ref(self.ref, m)),
+                 "odometry": (Odometry, self.on_odom)}
+        self.subs = []
+        for t in set(raw_topics) | set(typed):
+            cls, cb = typed.get(t, (None, None))
+            self.subs.append(rospy.Subscriber(ns + "/" + t, rospy.AnyMsg,
+                                              lambda m, t=t, cls=cls, cb=cb: self.on_any(t, m, cls, cb), **big))
 
     def close(self):
         """Stops recording and answering (before another run starts on the same master)."""
@@ -76,11 +80,14 @@ class LockstepTuner(object):
     def stopped(self, t):
         return self.stop_at is not None and t >= self.stop_at - 1e-9
 
-    def on_raw(self, topic, m):
-        s = stamp_of_raw(m._buff)
-        if not self.stopped(s * 1e-9):
-            with self.lock:
-                self.raw[topic].append((s, bytes(m._buff)))
+    def on_any(self, topic, m, cls, cb):
+        if topic in self.raw:
+            s = stamp_of_raw(m._buff)
+            if not self.stopped(s * 1e-9):
+                with self.lock:
+                    self.raw[topic].append((s, bytes(m._buff)))
+        if cls is not None:
+            cb(cls().deserialize(m._buff))
 
     def on_ref(self, store, m):
         t = m.header.stamp.to_sec()
