@@ -1,18 +1,19 @@
 """Reads the one range table, include/aerial_phri/common/live_param_table.h (the rows between
-"// TABLE BEGIN" and "// TABLE END"), for the dynamic_reconfigure .cfg files of this directory
-and for the range test (test/ros/tuning/live_ranges_agree). The C++ validation includes the same
-header, so the served ranges and the start-up checks have one source (docs/live_tuning.md).
+"// TABLE BEGIN" and "// TABLE END"), for the dynamic_reconfigure .cfg files of this directory.
+The C++ validation includes the same header, so the served ranges and the start-up checks have one
+source (docs/live_tuning.md; test/ros/tuning/live_ranges_agree_test.cpp checks they agree).
 """
 import ast
-import re
 import math
 import os
+import re
 
 HEADER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "include", "aerial_phri",
                       "common", "live_param_table.h")
 FIELDS = ("group", "key", "name", "first", "count", "lo", "lo_open", "hi", "hi_open", "default",
           "unit", "live", "axes", "description")
-_CONSTANTS = {"kInf": "float('inf')", "kHalfPi": repr(math.pi / 2), "kPi": repr(math.pi),
+_CONSTANTS = {"kInf": "1e999",  # a float literal that reads as infinity
+              "kHalfPi": repr(math.pi / 2), "kPi": repr(math.pi),
               "true": "True", "false": "False"}
 
 
@@ -21,16 +22,15 @@ def _row(line):
     if not (body.startswith("{") and body.endswith("}")):
         raise ValueError("live_param_table.h: a row must be one {...} per line: %r" % line)
     body = "(" + body[1:-1] + ")"
-    out, i = [], 0
+    out = []
     # Replace the C identifiers outside string literals.
-
     tokens = re.split(r'("(?:[^"\\]|\\.)*")', body)
     for t in tokens:
         if not t.startswith('"'):
             for c, v in _CONSTANTS.items():
                 t = re.sub(r"\b%s\b" % c, v, t)
         out.append(t)
-    values = ast.literal_eval("".join(out).replace("float('inf')", "1e999"))
+    values = ast.literal_eval("".join(out))
     if len(values) != len(FIELDS):
         raise ValueError("live_param_table.h: %d fields, need %d (%s): %r" % (len(values), len(FIELDS),
                                                                              ", ".join(FIELDS), line))
