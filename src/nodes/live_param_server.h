@@ -48,7 +48,7 @@ class LiveParamServer {
     service_ = pnh.advertiseService("set_parameters", &LiveParamServer::onSet, this);
   }
 
- /// Republishes `~parameter_updates` after the owner queued a change itself (e.g. the
+  /// Republishes `~parameter_updates` after the owner queued a change itself (e.g. the
   /// admittance's ~compliant service); the caller holds the owner's mutex.
   void publishUpdate() { updates_pub_.publish(configMsg()); }
 
