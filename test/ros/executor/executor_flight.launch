@@ -22,6 +22,10 @@
     <arg name="admittance" value="true"/>
     <arg name="disturbance_feedback" value="true"/>
     <arg name="executor" value="$(arg executor)"/>
+    <!-- A timeout here would only say the machine starved the run for that long (a 1 s stall was
+         seen once while a compiler shared the two cores): 5 s keeps the assertion of 0 timeouts
+         about dead participants, not load. -->
+    <arg name="lockstep_timeout" value="5.0"/>
     <arg name="stats_file" value="$(arg stats_file)"/>
     <arg name="stop_after" value="$(eval float(arg('stop_after')) + 0.1)"/>
   </include>

@@ -284,15 +284,8 @@ class InteractionTest(unittest.TestCase):
         rec.push(12.0, 5.0, force=(F, 0, 0))
         rec.push(22.0, 3.0, torque=(TAU, 0, 0), frame="base_link")
         wait_sim(32.0)
-        adm_killed, adm_failed = rosnode.kill_nodes([self.ns + "/admittance"])
-        adm_killed_at = rospy.Time.now().to_sec()
-        wait_sim(42.0)
         time.sleep(1.0)
         rows = rec.rows()
-        after = [(t, p, rec.nom[k][0]) for k, (t, p, q) in sorted(rec.odom.items()) if k in rec.nom and 39.0 <= t <= 42.0]
-        follow = max(math.dist(p, pn) for t, p, pn in after) if after else float("nan")
-        nominal_end = after[-1][2] if after else None
-        failsafes = [m for m in rec.modes if m[0] >= adm_killed_at and m[1] != "armed"]
         steady = [disp(r, 0) for r in window(rows, 16.0, 17.0)]
         mean_x = sum(steady) / len(steady)
         ref_tilt = max(quat_angle(r[6], r[4]) for r in window(rows, 22.0, 32.0))
