@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "aerial_phri/model/controllability.h"
+#include "aerial_phri/lockstep/input_limits.h"
 #include "aerial_phri/model/model_error.h"
 #include "aerial_phri/model/urdf_loader.h"
 #include "aerial_phri/ros/vehicle_model_param.h"
@@ -18,9 +19,9 @@ namespace aerial_phri {
 
 namespace {
 
-constexpr size_t kDepth = 16;  // periods of nominal / estimate kept
+constexpr size_t kDepth = lockstep::kAdmittanceInputDepth;  // periods of nominal / estimate kept
 // A nominal reference beyond these is absurd (a broken source), m and m/s.
-constexpr double kMaxPosition = 1.0e3, kMaxSpeed = 100.0;
+constexpr double kMaxPosition = lockstep::kNominalMaxPosition, kMaxSpeed = lockstep::kNominalMaxSpeed;
 
 // One parameter as a list of numbers; throws naming the full parameter.
 std::vector<double> numbers(const ros::NodeHandle& pnh, const std::string& key) {

@@ -33,7 +33,7 @@ namespace aerial_phri {
 
 namespace {
 
-constexpr size_t kEstimateDepth = 8;   // same for wrench/estimate
+constexpr size_t kEstimateDepth = lockstep::kControllerInputDepth;  // periods of wrench/estimate kept
 
 // Odometry (pose in world, twist in body: docs/conventions.md) -> ControlState; false names the field.
 bool toControlState(const nav_msgs::Odometry& m, ControlState* x, std::string* field) {

@@ -74,6 +74,7 @@
 #include "aerial_phri/control/wrench_controller.h"
 #include "aerial_phri/interaction/hand_hold_detector.h"
 #include "aerial_phri/interaction/haptic_renderer.h"
+#include "aerial_phri/lockstep/input_limits.h"
 #include "aerial_phri/lockstep/stamped_buffer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 #include "controller_live_tuning.h"
@@ -237,7 +238,7 @@ class MultirotorController {
   Mode mode_ = Mode::kDisarmed;
   // Accepted references and reference/nominal (~nominal_fallback), a few periods deep; the
   // time-jump tolerance is set from ~time_jump_tolerance at start-up.
-  static constexpr size_t kReferenceDepth = 8;  // periods kept to pick "stamped before t_k"
+  static constexpr size_t kReferenceDepth = lockstep::kControllerInputDepth;
   lockstep::StampedBuffer<TrajectoryPoint> references_{kReferenceDepth}, nominals_{kReferenceDepth};
   LockstepSubscriber nominal_sub_;    // not awaited (see ~nominal_fallback)
   bool flying_nominal_ = false;       // reference stale, reference/nominal fresh: flying it

@@ -36,7 +36,7 @@
 namespace aerial_phri {
 
 namespace {
-constexpr size_t kHapticDepth = 8;  // periods kept to pick "stamped before t_k"
+constexpr size_t kHapticDepth = lockstep::kControllerInputDepth;  // periods kept to pick "stamped before t_k"
 }  // namespace
 
 void MultirotorController::setupHaptic(ros::NodeHandle& pnh) {

@@ -8,15 +8,17 @@
 
 #include "aerial_phri/common/so3.h"
 #include "aerial_phri/control/controller_factory.h"
+#include "aerial_phri/lockstep/input_limits.h"
 #include "message_emulation.h"
 
 namespace aerial_phri {
 namespace batch {
 
 namespace {
-constexpr size_t kControllerDepth = 8;   // multirotor_controller.cpp kReferenceDepth, kEstimateDepth
-constexpr size_t kAdmittanceDepth = 16;  // admittance_shaper.cpp kDepth
-constexpr double kMaxNominalPosition = 1.0e3, kMaxNominalSpeed = 100.0;  // admittance_shaper.cpp
+using lockstep::kAdmittanceInputDepth;  // the nodes' own (aerial_phri/lockstep/input_limits.h)
+using lockstep::kControllerInputDepth;
+using lockstep::kNominalMaxPosition;
+using lockstep::kNominalMaxSpeed;
 }  // namespace
 
 // --- controller: multirotor_controller_setup.cpp (constructor) ------------------------------------
@@ -108,7 +110,7 @@ void LockstepController::reference(int64_t stamp, const TrajectoryPoint& point) 
   if (!references_.empty() && stamp < references_.back().stamp) return;
   if (!references_.empty() && stamp == references_.back().stamp) references_.pop_back();
   references_.push_back(Stamped{stamp, point});
-  while (references_.size() > kControllerDepth) references_.pop_front();
+  while (references_.size() > kControllerInputDepth) references_.pop_front();
 }
 
 // multirotor_controller.cpp onEstimate.
@@ -122,7 +124,7 @@ void LockstepController::estimate(int64_t stamp, const BodyWrench& w) {
   if (!estimates_.empty() && stamp < estimates_.back().stamp) return;
   if (!estimates_.empty() && stamp == estimates_.back().stamp) estimates_.pop_back();
   estimates_.push_back(e);
-  while (estimates_.size() > kControllerDepth) estimates_.pop_front();
+  while (estimates_.size() > kControllerInputDepth) estimates_.pop_front();
 }
 
 // multirotor_controller.cpp referenceFor.
@@ -292,15 +294,15 @@ void LockstepAdmittance::controllerMode(int64_t stamp, ControllerMode mode) {
   if (!statuses_.empty() && stamp < statuses_.back().stamp) statuses_.clear();
   if (!statuses_.empty() && stamp == statuses_.back().stamp) statuses_.pop_back();
   statuses_.push_back(Status{stamp, mode});
-  while (statuses_.size() > kAdmittanceDepth) statuses_.pop_front();
+  while (statuses_.size() > kAdmittanceInputDepth) statuses_.pop_front();
 }
 
 void LockstepAdmittance::nominal(int64_t stamp, const TrajectoryPoint& point) {
-  if (point.p_W.norm() > kMaxNominalPosition || point.v_W.norm() > kMaxNominalSpeed) return;
+  if (point.p_W.norm() > kNominalMaxPosition || point.v_W.norm() > kNominalMaxSpeed) return;
   if (!nominals_.empty() && stamp < nominals_.back().stamp) return;
   if (!nominals_.empty() && stamp == nominals_.back().stamp) nominals_.pop_back();
   nominals_.push_back(Nominal{stamp, point});
-  while (nominals_.size() > kAdmittanceDepth) nominals_.pop_front();
+  while (nominals_.size() > kAdmittanceInputDepth) nominals_.pop_front();
 }
 
 void LockstepAdmittance::estimate(int64_t stamp, const BodyWrench& w) {
@@ -315,7 +317,7 @@ void LockstepAdmittance::estimate(int64_t stamp, const BodyWrench& w) {
   if (!estimates_.empty() && stamp < estimates_.back().stamp) return;
   if (!estimates_.empty() && stamp == estimates_.back().stamp) estimates_.pop_back();
   estimates_.push_back(e);
-  while (estimates_.size() > kAdmittanceDepth) estimates_.pop_front();
+  while (estimates_.size() > kAdmittanceInputDepth) estimates_.pop_front();
 }
 
 void LockstepAdmittance::bias(int64_t stamp) {
