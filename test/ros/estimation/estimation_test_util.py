@@ -27,6 +27,10 @@ class LockstepRecorder(object):
         self.wrench = {t: {} for t in wrench_topics}
         self.timeouts = 0
         self.timeouts_scored = 0
+        # Timeouts before the run is under way (sim t < 1 s) are the start-up's: the simulator
+        # starts its lockstep before a slow Python test (a loaded machine: > 5 s) has subscribed,
+        # times out once and republishes t_0. Only later ones are scored.
+        self.timeouts_at_start = None
         self.answer = rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100,
                                       tcp_nodelay=True)
         for t in wrench_topics:
@@ -47,6 +51,8 @@ class LockstepRecorder(object):
         p = m.pose.pose.position
         with self.lock:
             self.position[m.header.stamp.to_nsec()] = (p.x, p.y, p.z)
+            if self.timeouts_at_start is None and m.header.stamp.to_sec() >= 1.0:
+                self.timeouts_at_start = self.timeouts
         a = PointStamped()
         a.header.stamp = m.header.stamp
         self.answer.publish(a)
@@ -59,5 +65,5 @@ class LockstepRecorder(object):
         """Copies of the records and the lockstep timeout count now (later ones, e.g. while the
         script scores and answers late, do not concern the scored run)."""
         with self.lock:
-            self.timeouts_scored = self.timeouts
+            self.timeouts_scored = self.timeouts - (self.timeouts_at_start or 0)
             return dict(self.position), {t: dict(d) for t, d in self.wrench.items()}
