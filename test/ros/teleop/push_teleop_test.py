@@ -138,6 +138,15 @@ class PushTeleopTest(unittest.TestCase):
         self.fb.publish(f)
 
     def test_push_teleop(self):
+        # The keyboard front end is driven through a pseudo-terminal; a root without /dev/pts (a
+        # minimal chroot) has none to give, which says nothing about the tool: skip, naming why.
+        try:
+            master, slave = pty.openpty()
+            os.close(master)
+            os.close(slave)
+        except OSError as e:
+            self.skipTest("no pseudo-terminal on this machine (%s; is /dev/pts mounted?): the keyboard "
+                          "front end cannot be driven" % e)
         out = rospy.get_param("~out")
         stop_after = float(rospy.get_param("~stop_after"))
         K = [float(k) for k in yaml.safe_load(open(rospy.get_param("~admittance_config")))["stiffness"]]
