@@ -66,6 +66,8 @@ target_link_libraries(aerial_phri_info aerial_phri_core)
 # (sim, controller, ...), each adding its own targets. They see the catkin include directories;
 # the core above does not.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+# src/nodes/<node>/ includes the shared node code as "lockstep/..." and "common/...".
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/src/nodes)
 file(GLOB AREA_CMAKE_FILES CONFIGURE_DEPENDS cmake/*.cmake)
 list(SORT AREA_CMAKE_FILES)
 foreach(area_file ${AREA_CMAKE_FILES})

@@ -12,7 +12,7 @@
   </library>
   <library path="lib/libaerial_phri_sim_nodelets">
     <class name="aerial_phri/multirotor_sim" type="aerial_phri::MultirotorSimNodelet" base_class_type="nodelet::Nodelet">
-      <description>ODE multirotor simulator (lockstep or real time), see src/nodes/multirotor_sim.h.</description>
+      <description>ODE multirotor simulator (lockstep or real time), see src/nodes/simulator/multirotor_sim.h.</description>
     </class>
     <class name="aerial_phri/sim_trivial_responder" type="aerial_phri::SimTrivialResponder" base_class_type="nodelet::Nodelet">
       <description>Benchmark participant: answers each odometry with a constant rotor command.</description>

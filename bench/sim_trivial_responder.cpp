@@ -9,7 +9,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 
-#include "../src/nodes/lockstep_topic.h"
+#include "../src/nodes/lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 

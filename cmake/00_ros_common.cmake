@@ -11,9 +11,9 @@ if(ROS_COMMON_SOURCES)
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endif()
 
-# The inline lockstep executor's registry (src/nodes/inline_executor.*, docs/executor.md): one
+# The inline lockstep executor's registry (src/nodes/lockstep/inline_executor.*, docs/executor.md): one
 # shared library, so every nodelet library of a manager process sees the same registry.
-add_library(aerial_phri_inline_executor SHARED src/nodes/inline_executor.cpp src/nodes/lockstep_topic.cpp)
+add_library(aerial_phri_inline_executor SHARED src/nodes/lockstep/inline_executor.cpp src/nodes/lockstep/lockstep_topic.cpp)
 target_include_directories(aerial_phri_inline_executor PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(aerial_phri_inline_executor PUBLIC ${catkin_LIBRARIES})
 install(TARGETS aerial_phri_inline_executor

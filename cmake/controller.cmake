@@ -14,15 +14,15 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Node classes (shared by the executables and the nodelets). The controller needs the laws'
 # implementations (src/core/control/, issue 4's core side).
-set(CONTROL_NODE_SOURCES src/nodes/trajectory_player.cpp)
-set(CONTROL_NODELET_SOURCES src/nodes/trajectory_nodelet.cpp)
+set(CONTROL_NODE_SOURCES src/nodes/trajectory/trajectory_player.cpp)
+set(CONTROL_NODELET_SOURCES src/nodes/trajectory/trajectory_nodelet.cpp)
 set(AERIAL_PHRI_HAVE_LAWS FALSE)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/control/controller_factory.cpp)
   set(AERIAL_PHRI_HAVE_LAWS TRUE)
-  list(APPEND CONTROL_NODE_SOURCES src/nodes/multirotor_controller.cpp
-       src/nodes/multirotor_controller_setup.cpp src/nodes/multirotor_controller_lifecycle.cpp
-       src/nodes/multirotor_controller_haptic.cpp src/nodes/controller_live_tuning.cpp)
-  list(APPEND CONTROL_NODELET_SOURCES src/nodes/multirotor_controller_nodelet.cpp)
+  list(APPEND CONTROL_NODE_SOURCES src/nodes/controller/multirotor_controller.cpp
+       src/nodes/controller/multirotor_controller_setup.cpp src/nodes/controller/multirotor_controller_lifecycle.cpp
+       src/nodes/controller/multirotor_controller_haptic.cpp src/nodes/controller/controller_live_tuning.cpp)
+  list(APPEND CONTROL_NODELET_SOURCES src/nodes/controller/multirotor_controller_nodelet.cpp)
 endif()
 add_library(aerial_phri_control_nodes ${CONTROL_NODE_SOURCES})
 target_link_libraries(aerial_phri_control_nodes PUBLIC aerial_phri_ros aerial_phri_core ${catkin_LIBRARIES})
@@ -31,13 +31,13 @@ set_target_properties(aerial_phri_control_nodes PROPERTIES POSITION_INDEPENDENT_
 
 set(CONTROL_EXECUTABLES trajectory_node)
 if(AERIAL_PHRI_HAVE_LAWS)
-  add_executable(multirotor_controller_node src/nodes/multirotor_controller_node.cpp)
+  add_executable(multirotor_controller_node src/nodes/controller/multirotor_controller_node.cpp)
   set_target_properties(multirotor_controller_node PROPERTIES OUTPUT_NAME multirotor_controller)
   target_link_libraries(multirotor_controller_node aerial_phri_control_nodes)
   list(APPEND CONTROL_EXECUTABLES multirotor_controller_node)
 endif()
 
-add_executable(trajectory_node src/nodes/trajectory_node.cpp)
+add_executable(trajectory_node src/nodes/trajectory/trajectory_node.cpp)
 set_target_properties(trajectory_node PROPERTIES OUTPUT_NAME trajectory)
 target_link_libraries(trajectory_node aerial_phri_control_nodes)
 
@@ -61,7 +61,7 @@ endif()
 # rostests (test/ros/control/*.test): each flies a scenario in lockstep against multirotor_sim
 # with its own master; checks and limits in test/ros/control/flight_test.py.
 if(CATKIN_ENABLE_TESTING AND AERIAL_PHRI_HAVE_LAWS AND
-   EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_node.cpp)
+   EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_node.cpp)
   find_package(rostest REQUIRED)
   file(GLOB CONTROL_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/control/*.test)
   foreach(control_rostest ${CONTROL_ROSTESTS})

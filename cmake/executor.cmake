@@ -1,7 +1,7 @@
 # Inline lockstep executor (issue 11; the registry itself is in 00_ros_common.cmake): rostests
 # test/ros/executor/*.test fly the whole loop in one manager with each executor.
 # (cmake/sim.cmake and recorder.cmake sort after this file: test for their sources, not targets.)
-if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_nodelet.cpp AND
+if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_nodelet.cpp AND
    EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/control/controller_factory.cpp)
   find_package(rostest REQUIRED)
   file(GLOB EXECUTOR_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/executor/*.test)
@@ -11,7 +11,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multir
   endforeach()
 endif()
 
-# The direct hand-over of lockstep topics (src/nodes/lockstep_topic.*): a gtest beside two relay
+# The direct hand-over of lockstep topics (src/nodes/lockstep/lockstep_topic.*): a gtest beside two relay
 # processes (an outside subscriber and an outside publisher).
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -1,24 +1,24 @@
 # Interaction (issue "Feel and yield"): the admittance node + nodelet (core in
 # src/core/interaction/, globbed into aerial_phri_core), its rostests and its benchmark.
-add_library(aerial_phri_interaction_nodes src/nodes/admittance_shaper.cpp
-  src/nodes/virtual_environment_server.cpp)
+add_library(aerial_phri_interaction_nodes src/nodes/admittance/admittance_shaper.cpp
+  src/nodes/virtual_environment/virtual_environment_server.cpp)
 target_link_libraries(aerial_phri_interaction_nodes PUBLIC aerial_phri_ros aerial_phri_core ${catkin_LIBRARIES})
 add_dependencies(aerial_phri_interaction_nodes ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(aerial_phri_interaction_nodes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(admittance_node src/nodes/admittance_node.cpp)
+add_executable(admittance_node src/nodes/admittance/admittance_node.cpp)
 set_target_properties(admittance_node PROPERTIES OUTPUT_NAME admittance)
 target_link_libraries(admittance_node aerial_phri_interaction_nodes)
 
 # The flying haptic interface's virtual environment (docs/haptics.md).
-add_executable(virtual_environment_node src/nodes/virtual_environment_node.cpp)
+add_executable(virtual_environment_node src/nodes/virtual_environment/virtual_environment_node.cpp)
 set_target_properties(virtual_environment_node PROPERTIES OUTPUT_NAME virtual_environment)
 target_link_libraries(virtual_environment_node aerial_phri_interaction_nodes)
 
 # nodelet_plugins.xml: lib/libaerial_phri_interaction_nodelets, aerial_phri::AdmittanceNodelet,
 # aerial_phri::VirtualEnvironmentNodelet.
-add_library(aerial_phri_interaction_nodelets src/nodes/admittance_nodelet.cpp
-  src/nodes/virtual_environment_nodelet.cpp)
+add_library(aerial_phri_interaction_nodelets src/nodes/admittance/admittance_nodelet.cpp
+  src/nodes/virtual_environment/virtual_environment_nodelet.cpp)
 target_link_libraries(aerial_phri_interaction_nodelets aerial_phri_interaction_nodes)
 
 install(TARGETS aerial_phri_interaction_nodes aerial_phri_interaction_nodelets

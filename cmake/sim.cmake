@@ -30,19 +30,19 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # ROS wrapper: the multirotor_sim node and nodelet (same class), and the benchmark's responder.
 add_library(aerial_phri_sim_node_lib STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_params.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_inputs.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_messages.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_params.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_inputs.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_messages.cpp)
 target_link_libraries(aerial_phri_sim_node_lib PUBLIC aerial_phri_sim aerial_phri_ros ${catkin_LIBRARIES})
 set_target_properties(aerial_phri_sim_node_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(aerial_phri_sim_node_lib ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(multirotor_sim ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_node.cpp)
+add_executable(multirotor_sim ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_node.cpp)
 target_link_libraries(multirotor_sim aerial_phri_sim_node_lib)
 
 add_library(aerial_phri_sim_nodelets
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/multirotor_sim_nodelet.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_nodelet.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/sim_trivial_responder.cpp)
 target_link_libraries(aerial_phri_sim_nodelets aerial_phri_sim_node_lib)
 add_dependencies(aerial_phri_sim_nodelets ${PROJECT_NAME}_generate_messages_cpp)

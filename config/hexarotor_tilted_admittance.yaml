@@ -11,7 +11,7 @@ max_displacement: [0.5, 0.5, 0.3, 0.25, 0.25, 1.0]  # |e| limits, m and rad (rot
 max_velocity: [1.0, 1.0, 0.5, 1.0, 1.0, 1.5]     # |e'| limits, m/s and rad/s
 max_force: 50.0                                  # a larger estimate is absurd (broken): counted as zero, N
 max_torque: 10.0                                 # the same for the torque, N m
-# Node behaviour (src/nodes/admittance_shaper.h).
+# Node behaviour (src/nodes/admittance/admittance_shaper.h).
 compliant: true          # start mode (service ~compliant, std_srvs/SetBool, switches at run time)
 engage_after: 8.0        # s of sim time from the first state: stiff before (takeoff), and with an observer until its tare (~wait_for_tare)
 airborne_height: 0.1      # m: shapes only while the body origin is this far above the ground reference (where it last sat disarmed; ~ground_height overrides), the controller armed and the observer tared; on the ground again below half (admittance_engagement.h)

@@ -1,4 +1,4 @@
-# wrench_observer settings for the tilted hexarotor (src/nodes/wrench_observer.h,
+# wrench_observer settings for the tilted hexarotor (src/nodes/observer/wrench_observer.h,
 # include/aerial_phri/estimation/). Loaded as the observer's private parameters by
 # launch/flight.launch (observer:=momentum | acceleration). Physical parameters come from the
 # URDF (scaled like the controller's model), never from here. Axes: fx fy fz (N) tx ty tz (N m),

@@ -16,8 +16,8 @@
 // mavgen output of mavlink/aerial_phri.xml (MAVLink 2), generated at configure time.
 #include <aerial_phri/mavlink.h>
 
-#include "../nodes/log_throttle.h"
-#include "../nodes/multirotor_controller_topics.h"
+#include "common/log_throttle.h"
+#include "common/multirotor_controller_topics.h"
 #include "mavlink_signing.h"
 
 namespace aerial_phri {

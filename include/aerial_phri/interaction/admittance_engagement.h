@@ -8,7 +8,7 @@
  *
  * Why: on the ground the observer reads the ground reaction (28.7 N on the hexarotor) as a push;
  * shaping it saturated the reference at nominal + 0.3 m and the next take-off overshot to
- * 1.243 m. The rule is written once here; the admittance node (src/nodes/admittance_shaper.cpp)
+ * 1.243 m. The rule is written once here; the admittance node (src/nodes/admittance/admittance_shaper.cpp)
  * and the batch runner (src/tools/batch/lockstep_participants.cpp) both call it.
  *
  * Inputs, for the answer to state t_k (lockstep: each from what is known before t_k):

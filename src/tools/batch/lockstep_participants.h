@@ -5,7 +5,7 @@
  *        observer, admittance) as the batch runner runs them: the same core classes, fed in the
  *        same order with the same numbers as the ROS nodes feed them, without ROS.
  *
- * Each mirrors the lockstep path of its node (src/nodes/multirotor_controller.cpp,
+ * Each mirrors the lockstep path of its node (src/nodes/controller/multirotor_controller.cpp,
  * trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
  * computed from the state t_k and the other participants' outputs stamped t_{k-1}; the runner
  * delivers each output after every participant answered t_k, which is what the nodes' "newest

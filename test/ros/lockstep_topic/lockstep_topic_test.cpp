@@ -1,4 +1,4 @@
-// The direct hand-over of lockstep topics (src/nodes/lockstep_topic.h, docs/executor.md): while a
+// The direct hand-over of lockstep topics (src/nodes/lockstep/lockstep_topic.h, docs/executor.md): while a
 // simulator runs inline, a message reaches this process's LockstepSubscribers as the same object,
 // once, with this process as its publisher, and roscpp's header.seq count goes on; roscpp still
 // carries it to other processes (a relay here) and carries other processes' messages in; a plain
@@ -13,9 +13,9 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
-#include "../../../src/nodes/lockstep_topic.h"
-#include "../../../src/nodes/lockstep_topic_shape_shifter.h"
-#include "../../../src/nodes/multirotor_sim_any_stamped.h"
+#include "../../../src/nodes/lockstep/lockstep_topic.h"
+#include "../../../src/nodes/lockstep/lockstep_topic_shape_shifter.h"
+#include "../../../src/nodes/simulator/multirotor_sim_any_stamped.h"
 
 namespace aerial_phri {
 namespace {

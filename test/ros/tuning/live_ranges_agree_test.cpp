@@ -18,7 +18,7 @@
 #include <aerial_phri/ControllerSuperTwistingConfig.h>
 #include <aerial_phri/WrenchObserverConfig.h>
 
-#include "controller_live_tuning.h"
+#include "controller/controller_live_tuning.h"
 
 #include "aerial_phri/common/live_param_table.h"
 #include "aerial_phri/common/live_tuning.h"

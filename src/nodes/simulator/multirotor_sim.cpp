@@ -12,8 +12,8 @@
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
 
-#include "inline_executor.h"
-#include "log_throttle.h"
+#include "lockstep/inline_executor.h"
+#include "common/log_throttle.h"
 
 namespace aerial_phri {
 

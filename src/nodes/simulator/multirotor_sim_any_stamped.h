@@ -10,7 +10,7 @@
 #include <ros/serialization.h>
 #include <ros/time.h>
 
-#include "lockstep_topic.h"
+#include "lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 

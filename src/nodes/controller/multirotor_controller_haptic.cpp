@@ -29,9 +29,9 @@
 #include "aerial_phri/common/so3.h"
 #include "aerial_phri/control/geometric_controller.h"
 #include "aerial_phri/interaction/force_mode_stability.h"
-#include "log_throttle.h"
+#include "common/log_throttle.h"
 #include "multirotor_controller.h"
-#include "multirotor_controller_topics.h"
+#include "common/multirotor_controller_topics.h"
 
 namespace aerial_phri {
 

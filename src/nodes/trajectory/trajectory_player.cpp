@@ -10,9 +10,9 @@
 #include "aerial_phri/ros/reference_conversions.h"
 #include "aerial_phri/ros/vehicle_model_param.h"
 #include "aerial_phri/trajectory/envelope_stretcher.h"
-#include "log_throttle.h"
-#include "multirotor_controller_clock.h"
-#include "multirotor_controller_topics.h"
+#include "common/log_throttle.h"
+#include "common/multirotor_controller_clock.h"
+#include "common/multirotor_controller_topics.h"
 
 namespace aerial_phri {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "log_throttle.h"
+#include "common/log_throttle.h"
 #include "multirotor_sim.h"
 
 #include "aerial_phri/ros/conversions.h"

@@ -9,7 +9,7 @@
 #include <std_msgs/String.h>
 
 #include "aerial_phri/common/so3.h"
-#include "log_throttle.h"
+#include "common/log_throttle.h"
 
 namespace aerial_phri {
 

@@ -4,7 +4,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "lockstep_recorder.h"
-#include "participant_nodelet.h"
+#include "lockstep/participant_nodelet.h"
 
 namespace aerial_phri {
 

@@ -3,7 +3,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "admittance_shaper.h"
-#include "participant_nodelet.h"
+#include "lockstep/participant_nodelet.h"
 
 namespace aerial_phri {
 

@@ -37,7 +37,7 @@
 #include <ros/ros.h>
 
 #include "aerial_phri/interaction/virtual_environment.h"
-#include "lockstep_topic.h"
+#include "lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 

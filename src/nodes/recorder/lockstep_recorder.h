@@ -35,7 +35,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <topic_tools/shape_shifter.h>
 
-#include "lockstep_topic_shape_shifter.h"
+#include "lockstep/lockstep_topic_shape_shifter.h"
 
 namespace aerial_phri {
 

@@ -2,7 +2,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "multirotor_controller.h"
-#include "participant_nodelet.h"
+#include "lockstep/participant_nodelet.h"
 
 namespace aerial_phri {
 

@@ -44,7 +44,7 @@
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
 #include "aerial_phri/trajectory/trajectory_generator.h"
-#include "lockstep_topic.h"
+#include "lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 

@@ -9,7 +9,7 @@
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
 
-#include "inline_executor.h"
+#include "lockstep/inline_executor.h"
 #include "multirotor_sim.h"
 
 #include "aerial_phri/ros/conversions.h"

@@ -78,7 +78,7 @@
 #include "aerial_phri/lockstep/stamped_buffer.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 #include "controller_live_tuning.h"
-#include "lockstep_topic.h"
+#include "lockstep/lockstep_topic.h"
 #include "multirotor_controller_params.h"
 
 namespace aerial_phri {

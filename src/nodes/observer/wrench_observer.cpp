@@ -9,8 +9,8 @@
 #include "aerial_phri/model/urdf_loader.h"
 #include "aerial_phri/ros/vehicle_model_param.h"
 #include "aerial_phri/ros/conversions.h"
-#include "log_throttle.h"
-#include "multirotor_controller_topics.h"
+#include "common/log_throttle.h"
+#include "common/multirotor_controller_topics.h"
 
 namespace aerial_phri {
 

@@ -70,7 +70,7 @@
 #include "aerial_phri/sim/ode_world.h"
 #include "aerial_phri/sim/real_time_pacer.h"
 #include "aerial_phri/sim/rotor_command_queue.h"
-#include "lockstep_topic.h"
+#include "lockstep/lockstep_topic.h"
 #include "multirotor_sim_any_stamped.h"
 
 namespace aerial_phri {

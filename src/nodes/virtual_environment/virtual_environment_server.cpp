@@ -5,8 +5,8 @@
 
 #include "aerial_phri/common/so3.h"
 #include "aerial_phri/ros/conversions.h"
-#include "log_throttle.h"
-#include "multirotor_controller_topics.h"
+#include "common/log_throttle.h"
+#include "common/multirotor_controller_topics.h"
 
 namespace aerial_phri {
 

@@ -12,7 +12,7 @@
 
 #include "aerial_phri/control/controller_factory.h"
 #include "aerial_phri/ros/vehicle_model_param.h"
-#include "multirotor_controller_topics.h"
+#include "common/multirotor_controller_topics.h"
 
 namespace aerial_phri {
 

@@ -7,7 +7,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <std_msgs/String.h>
 
-#include "log_throttle.h"
+#include "common/log_throttle.h"
 
 namespace aerial_phri {
 

@@ -6,7 +6,7 @@
 #include <aerial_phri/ControllerSuperTwistingConfig.h>
 
 #include "aerial_phri/control/controller_factory.h"
-#include "live_param_server.h"
+#include "common/live_param_server.h"
 
 namespace aerial_phri {
 

@@ -52,8 +52,8 @@
 
 #include "aerial_phri/common/live_tuning.h"
 #include "aerial_phri/estimation/wrench_observer.h"
-#include "live_param_server.h"
-#include "lockstep_topic.h"
+#include "common/live_param_server.h"
+#include "lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 

@@ -69,8 +69,8 @@
 #include "aerial_phri/interaction/admittance.h"
 #include "aerial_phri/interaction/admittance_engagement.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
-#include "live_param_server.h"
-#include "lockstep_topic.h"
+#include "common/live_param_server.h"
+#include "lockstep/lockstep_topic.h"
 
 namespace aerial_phri {
 
