@@ -139,3 +139,31 @@ TEST(BatchScenario, BadScenarioIsRefusedNamingTheFileAndKey) {
                         Eigen::Vector3d::Zero(), true, sim::PushLimits(), "push"),
                std::runtime_error);
 }
+
+// --set / ScenarioOptions::overrides: a setting over the node's YAML reaches the participant, and
+// a key no node reads is refused naming it (a sweep's sampled gain with a typo must not run).
+TEST(BatchScenario, OverridesReachTheSettingsAndUnknownKeysAreRefused) {
+  ScenarioOptions o;
+  o.pkg_dir = AERIAL_PHRI_SOURCE_DIR;
+  o.pushes_file = "none";
+  o.overrides["admittance/stiffness"] = "[20, 21, 22, 1, 1, 1]";
+  o.overrides["observer/momentum/gain"] = "[11, 12, 13, 14, 15, 16]";
+  o.overrides["controller/descent_speed"] = "0.4";
+  const Scenario s = loadScenario(o);
+  EXPECT_DOUBLE_EQ(s.admittance.stiffness(1), 21.0);
+  EXPECT_DOUBLE_EQ(s.observer.momentum_gain(5), 16.0);
+  EXPECT_DOUBLE_EQ(s.controller.descent_speed, 0.4);
+  for (const char* bad : {"admittance/stifness", "controller/no_such_key", "observer2/x", "admittance"}) {
+    ScenarioOptions b = o;
+    b.overrides[bad] = "1";
+    try {
+      loadScenario(b);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("`") + bad), std::string::npos) << e.what();
+    }
+  }
+  ScenarioOptions none = o;
+  none.observer = "none";
+  EXPECT_THROW(loadScenario(none), std::runtime_error);  // an observer override without observer
+}

@@ -6,6 +6,7 @@
  *        an earlier one's), plus explicit overrides (what a launch file sets with <param>).
  */
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ class YamlParamSource : public ParamSource {
   std::string where() const override;
   /// Every key (sorted), for tests and diagnostics.
   std::vector<std::string> keys() const;
+  /// Keys given with set() that no get() has read: an override nobody reads is a typo or a
+  /// setting this host does not have (the batch runner refuses it, naming the key).
+  std::vector<std::string> unreadOverrides() const;
 
  private:
   void flatten(const YAML::Node& n, const std::string& key, const std::string& file);
@@ -44,6 +48,7 @@ class YamlParamSource : public ParamSource {
   };
   std::map<std::string, Leaf> leaves_;
   std::vector<std::string> files_;
+  mutable std::set<std::string> read_;  // keys get() found
   const Leaf* leaf(const std::string& key) const;
 };
 

@@ -56,7 +56,9 @@ void YamlParamSource::set(const std::string& key, bool v) { set(key, std::string
 
 const YamlParamSource::Leaf* YamlParamSource::leaf(const std::string& key) const {
   auto it = leaves_.find(key);
-  return it == leaves_.end() ? nullptr : &it->second;
+  if (it == leaves_.end()) return nullptr;
+  read_.insert(key);
+  return &it->second;
 }
 
 namespace {
@@ -133,6 +135,13 @@ std::string YamlParamSource::where() const {
 std::vector<std::string> YamlParamSource::keys() const {
   std::vector<std::string> k;
   for (const auto& kv : leaves_) k.push_back(kv.first);
+  return k;
+}
+
+std::vector<std::string> YamlParamSource::unreadOverrides() const {
+  std::vector<std::string> k;
+  for (const auto& kv : leaves_)
+    if (kv.second.file.empty() && read_.count(kv.first) == 0) k.push_back(kv.first);
   return k;
 }
 

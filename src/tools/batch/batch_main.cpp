@@ -45,6 +45,8 @@ const char* kUsage =
     "  --tare-at S            call the observer's tare at S s (sweep: 2.5; run: never)\n"
     "  --envelope-fit BOOL    fit the timeline to the rotor envelope as the trajectory player does\n"
     "                         (flight.launch gives it the URDF): true; --envelope-share X (0.8)\n"
+    "  --set NODE/KEY=VALUE   a setting over the node's YAML (node: controller, observer,\n"
+    "                         admittance), e.g. --set admittance/stiffness=[20,20,20,1,1,1]\n"
     "sweep options (each run samples uniformly in MIN:MAX from its own seed, so results do not\n"
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
@@ -238,6 +240,13 @@ int main(int argc, char** argv) {
       else if (key == "--envelope-fit") so.envelope_fit = parseBool(v, key);
       else if (key == "--envelope-share") so.envelope_share = parseDouble(v, key);
       else if (key == "--trace" && !is_sweep) trace_path = v;
+      else if (key == "--set") {  // node/key=value, as a launch file's <param> over the YAML
+        const size_t eq = v.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw std::runtime_error("--set must be <node>/<key>=<value>, e.g. admittance/stiffness=[20,20,20,1,1,1], got `" +
+                                   v + "`");
+        so.overrides[v.substr(0, eq)] = v.substr(eq + 1);
+      }
       else if (key == "--model-scale") {
         ranges.model_scale = parseRange(v, key);
         so.model_scale = ranges.model_scale.min;

@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "aerial_phri/common/yaml_param_source.h"
 #include "aerial_phri/control/controller_factory.h"
 #include "aerial_phri/model/controllability.h"
 #include "aerial_phri/model/model_error.h"
@@ -31,75 +32,91 @@ YAML::Node loadYaml(const std::string& path) {
   }
 }
 
-// Every leaf of a YAML map as "a/b/c" -> node (what rosparam load makes of it).
-void flatten(const YAML::Node& n, const std::string& key, std::map<std::string, YAML::Node>* out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      flatten(kv.second, key.empty() ? k : key + "/" + k, out);
-    }
-  } else {
-    (*out)[key] = n;
-  }
-}
-
-std::vector<double> numbers(const YAML::Node& n, const std::string& where) {
+// A push file's vector (force, torque, point): 3 numbers, absent = 0.
+Eigen::Vector3d vec3(const YAML::Node& n, const std::string& where) {
+  if (!n) return Eigen::Vector3d::Zero();
   std::vector<double> v;
   try {
     if (n.IsSequence())
       for (const auto& x : n) v.push_back(x.as<double>());
-    else
-      v.push_back(n.as<double>());
   } catch (const YAML::Exception&) {
-    fail(where + " must be a number or a list of numbers");
+    fail(where + " must be 3 numbers");
   }
-  return v;
-}
-
-struct Leaves {
-  std::string file;
-  std::map<std::string, YAML::Node> map;
-  bool has(const std::string& k) const { return map.count(k) > 0; }
-  double num(const std::string& k, double def) const {
-    if (!has(k)) return def;
-    const std::vector<double> v = numbers(map.at(k), file + ": `" + k + "`");
-    if (v.size() != 1) fail(file + ": `" + k + "` must be one number");
-    return v[0];
-  }
-  bool flag(const std::string& k, bool def) const {
-    if (!has(k)) return def;
-    try {
-      return map.at(k).as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(file + ": `" + k + "` must be true or false");
-    }
-  }
-  std::string str(const std::string& k, const std::string& def) const {
-    return has(k) ? map.at(k).as<std::string>() : def;
-  }
-  Vector6d vec6(const std::string& k, const Vector6d& def) const {
-    if (!has(k)) return def;
-    const std::vector<double> v = numbers(map.at(k), file + ": `" + k + "`");
-    if (v.size() != 6) fail(file + ": `" + k + "` must be a list of 6 numbers");
-    return Eigen::Map<const Vector6d>(v.data());
-  }
-};
-
-Leaves leaves(const std::string& path) {
-  Leaves l;
-  l.file = path;
-  const YAML::Node root = loadYaml(path);
-  if (!root.IsMap()) fail(path + " must be a YAML map");
-  flatten(root, "", &l.map);
-  return l;
-}
-
-Eigen::Vector3d vec3(const YAML::Node& n, const std::string& where) {
-  if (!n) return Eigen::Vector3d::Zero();
-  const std::vector<double> v = numbers(n, where);
   if (v.size() != 3) fail(where + " must be 3 numbers");
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
+
+// One node's YAML file as the node reads it (rosparam load into its namespace), with the
+// scenario's overrides for that node (ScenarioOptions::overrides "<node>/<key>") set over it.
+struct Leaves {
+  std::string file;
+  std::string node;
+  YamlParamSource src;
+  bool has(const std::string& k) const { return src.has(k); }
+  // A number or a list of numbers.
+  std::vector<double> nums(const std::string& k) const {
+    std::vector<double> v;
+    try {
+      src.get(k, &v);
+    } catch (const std::runtime_error&) {
+      double x = 0.0;
+      try {
+        src.get(k, &x);
+      } catch (const std::runtime_error&) {
+        fail(file + ": `" + k + "` must be a number or a list of numbers");
+      }
+      v = {x};
+    }
+    return v;
+  }
+  double num(const std::string& k, double def) const {
+    double v = def;
+    src.get(k, &v);
+    return v;
+  }
+  bool flag(const std::string& k, bool def) const {
+    bool v = def;
+    src.get(k, &v);
+    return v;
+  }
+  std::string str(const std::string& k, const std::string& def) const {
+    std::string v = def;
+    src.get(k, &v);
+    return v;
+  }
+  Vector6d vec6(const std::string& k, const Vector6d& def) const {
+    if (!has(k)) return def;
+    const std::vector<double> v = nums(k);
+    if (v.size() != 6) fail(file + ": `" + k + "` must be a list of 6 numbers");
+    return Eigen::Map<const Vector6d>(v.data());
+  }
+  Eigen::Vector3d vec3(const std::string& k, const Eigen::Vector3d& def) const {
+    if (!has(k)) return def;
+    const std::vector<double> v = nums(k);
+    if (v.size() != 3) fail(file + ": `" + k + "` must be 3 numbers");
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  // After the node's settings were read: an override nobody read names no setting of this node.
+  void checkOverridesRead() const {
+    for (const std::string& k : src.unreadOverrides())
+      fail("override `" + node + "/" + k + "`: " + file + " has no setting `" + k + "` that the " + node +
+           " reads");
+  }
+};
+
+const char* const kOverrideNodes[] = {"controller", "observer", "admittance"};
+
+Leaves leaves(const std::string& path, const std::string& node, const ScenarioOptions& o) {
+  Leaves l;
+  l.file = path;
+  l.node = node;
+  l.src.load(path);
+  const std::string prefix = node + "/";
+  for (const auto& kv : o.overrides)
+    if (kv.first.compare(0, prefix.size(), prefix) == 0) l.src.set(kv.first.substr(prefix.size()), kv.second);
+  return l;
+}
+
 
 }  // namespace
 
@@ -146,11 +163,19 @@ Scenario loadScenario(const ScenarioOptions& o) {
   }
 
   // --- controller: config/<vehicle>_<law>.yaml (the law's gains under <law>/, settings beside) ---
-  const Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml");
-  for (const auto& kv : c.map) {
+  for (const auto& kv : o.overrides) {
+    const std::string node = kv.first.substr(0, kv.first.find('/'));
+    bool known = false;
+    for (const char* n : kOverrideNodes) known = known || node == n;
+    if (!known || kv.first.size() <= node.size() + 1)
+      fail("override `" + kv.first + "`: must be <node>/<key> with node controller, observer or admittance");
+    if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance))
+      fail("override `" + kv.first + "`: the scenario runs no " + node);
+  }
+  const Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml", "controller", o);
+  for (const std::string& key : c.src.keys()) {
     const std::string prefix = o.law + "/";
-    if (kv.first.compare(0, prefix.size(), prefix) == 0)
-      s.gains[kv.first.substr(prefix.size())] = numbers(kv.second, c.file + ": `" + kv.first + "`");
+    if (key.compare(0, prefix.size(), prefix) == 0) s.gains[key.substr(prefix.size())] = c.nums(key);
   }
   ControllerSettings& cs = s.controller;
   cs.law = o.law;
@@ -177,7 +202,7 @@ Scenario loadScenario(const ScenarioOptions& o) {
   cs.estimate_max_torque = c.num("estimate_max_torque", cs.estimate_max_torque);
   auto lim3 = [&](const char* key, Eigen::Vector3d* v) {
     const std::string k = std::string("reference_limits/") + key;
-    if (c.has(k)) *v = vec3(c.map.at(k), c.file + ": `" + k + "`");
+    *v = c.vec3(k, *v);
   };
   lim3("workspace_min", &cs.limits.workspace_min_W);
   lim3("workspace_max", &cs.limits.workspace_max_W);
@@ -200,13 +225,14 @@ Scenario loadScenario(const ScenarioOptions& o) {
   cs.geofence.enabled = c.flag("geofence/enabled", cs.geofence.enabled);
   cs.geofence.margin = c.num("geofence/margin", cs.geofence.margin);
   cs.geofence.dwell = c.num("geofence/dwell", cs.geofence.dwell);
+  c.checkOverridesRead();
 
   // --- observer: config/<vehicle>_observer.yaml ------------------------------------------------
   s.use_observer = o.observer != "none";
   if (s.use_observer) {
     if (o.observer != "momentum" && o.observer != "acceleration")
       fail("observer must be momentum, acceleration or none, got `" + o.observer + "`");
-    const Leaves b = leaves(cfg + o.vehicle + "_observer.yaml");
+    const Leaves b = leaves(cfg + o.vehicle + "_observer.yaml", "observer", o);
     WrenchObserverParams& p = s.observer;
     p.mode = o.observer;
     p.momentum_gain = b.vec6("momentum/gain", p.momentum_gain);
@@ -222,15 +248,16 @@ Scenario loadScenario(const ScenarioOptions& o) {
     s.observer_stale_timeout = b.num("stale_timeout", s.observer_stale_timeout);
     const std::string err = p.validate();
     if (!err.empty()) fail(b.file + ": " + err);
+    b.checkOverridesRead();
   }
 
   // --- admittance: config/<vehicle>_admittance.yaml ------------------------------------------------
   if (o.admittance) {
-    const Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml");
+    const Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml", "admittance", o);
     std::map<std::string, std::vector<double>> values;
     for (const char* key : {"mass", "stiffness", "damping", "damping_ratio", "force_deadband", "torque_deadband",
                             "max_displacement", "max_velocity", "max_force", "max_torque"})
-      if (a.has(key)) values[key] = numbers(a.map.at(key), a.file + ": `" + key + "`");
+      if (a.has(key)) values[key] = a.nums(key);
     std::string err = s.admittance.fromMap(values);
     if (err.empty()) err = s.admittance.validate();
     if (!err.empty()) fail(a.file + ": " + err);
@@ -242,6 +269,7 @@ Scenario loadScenario(const ScenarioOptions& o) {
     as.wait_for_tare = s.use_observer;  // flight.launch: wait_for_tare = use_observer
     as.airborne_height = a.num("airborne_height", as.airborne_height);
     as.ground_height = a.num("ground_height", as.ground_height);
+    a.checkOverridesRead();
   }
 
   // --- timeline and start -------------------------------------------------------------------------

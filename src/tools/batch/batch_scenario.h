@@ -13,6 +13,7 @@
  * Errors throw std::runtime_error naming the file and key.
  */
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,11 @@ struct ScenarioOptions {
   /// (flight.launch gives it the URDF; ~envelope_share, flight.launch envelope_share).
   bool envelope_fit = true;
   double envelope_share = 0.8;
+  /// Settings set over the nodes' YAML files, as a launch file's <param> or a sweep's sampled
+  /// gain would: "<node>/<key>" (node: controller, observer, admittance; key as in its YAML file,
+  /// e.g. "admittance/stiffness") -> a YAML value as text ("[30, 30, 30, 1, 1, 1]", "0.8").
+  /// A key the node does not read is refused, naming it.
+  std::map<std::string, std::string> overrides;
 };
 
 struct Scenario {

@@ -20,30 +20,15 @@
 #include <Eigen/Geometry>
 
 #include "aerial_phri/control/control_types.h"
+#include "aerial_phri/lockstep/stamp.h"
 #include "aerial_phri/sim/sensor_noise.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 
 namespace aerial_phri {
 namespace batch {
 
-/// (ros::Time(a) - ros::Time(b)).toSec() for stamps in ns: sec + 1e-9 nsec, nsec in [0, 1e9).
-inline double durationSec(int64_t ns) {
-  int64_t sec = ns / 1000000000, nsec = ns % 1000000000;
-  if (nsec < 0) {
-    nsec += 1000000000;
-    --sec;
-  }
-  return static_cast<double>(sec) + 1e-9 * static_cast<double>(nsec);
-}
-
-/// ros::Duration(d).toSec() (roscpp_core DurationBase::fromSec: floor, then round the ns).
-inline double durationRoundTrip(double d) {
-  int64_t sec = static_cast<int64_t>(std::floor(d));
-  int64_t nsec = static_cast<int64_t>(std::round((d - static_cast<double>(sec)) * 1e9));
-  sec += nsec / 1000000000;
-  nsec %= 1000000000;
-  return static_cast<double>(sec) + 1e-9 * static_cast<double>(nsec);
-}
+using lockstep::durationRoundTrip;  // aerial_phri/lockstep/stamp.h: the nodes' own
+using lockstep::durationSec;
 
 /// toReferenceMsg() then fromReferenceMsg(): false where the reader would reject the message.
 inline bool referenceRoundTrip(const TrajectoryPoint& in, TrajectoryPoint* out) {
