@@ -134,7 +134,13 @@ BodyWrench PushSchedule::wrenchAt(int64_t t_ns, const Eigen::Matrix3d& R_W_B, co
       cur.anchored = true;
       cur.anchor_W = p_W;
     }
-    const double d = (p_W - cur.anchor_W).norm();
+    // The stroke is measured along the push: a hand follows what slides past it (a vehicle that
+    // lands or drifts sideways under a held push keeps being pushed) but cannot keep up with one
+    // that escapes along the push (a runaway). A couple alone has no direction: the whole distance.
+    const Eigen::Vector3d force_W = p.world_frame ? p.force : Eigen::Vector3d(R_W_B * p.force);
+    const Eigen::Vector3d moved_W = p_W - cur.anchor_W;
+    const double f = force_W.norm();
+    const double d = f > 0.0 ? moved_W.dot(force_W) / f : moved_W.norm();
     if (stroke_ > 0.0 && d > stroke_) {
       cur.beyond_stroke = true;
       PushEvent ev;

@@ -93,16 +93,17 @@ TEST(SimPushSchedule, APushStopsBeyondTheStrokeFromWhereItStartedActing) {
   const Eigen::Vector3d start(2, 3, 1);  // where the vehicle is when the push starts acting
   EXPECT_EQ(s.wrenchAt(50, kI, Eigen::Vector3d(9, 9, 9)).force_B.x(), 0.0);  // not started: no anchor
   EXPECT_EQ(s.wrenchAt(100, kI, start).force_B.x(), 1.0);
-  EXPECT_EQ(s.wrenchAt(200, kI, start + Eigen::Vector3d(0.3, 0.4, 0)).force_B.x(), 1.0);  // 0.5 m: still
+  // 0.5 m along the push (and 0.4 m across it, which does not count): still
+  EXPECT_EQ(s.wrenchAt(200, kI, start + Eigen::Vector3d(0.5, 0.4, 0)).force_B.x(), 1.0);
   EXPECT_TRUE(s.takeEvents().empty());
-  EXPECT_EQ(s.wrenchAt(300, kI, start + Eigen::Vector3d(0.3, 0.4, 0.01)).force_B.x(), 0.0);  // beyond
+  EXPECT_EQ(s.wrenchAt(300, kI, start + Eigen::Vector3d(0.51, 0.4, 0.01)).force_B.x(), 0.0);  // beyond
   const std::vector<PushEvent> ev = s.takeEvents();
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].kind, PushEvent::kBeyondStroke);
   EXPECT_EQ(ev[0].source, "/person");
   EXPECT_EQ(ev[0].t_ns, 300);
   EXPECT_EQ(ev[0].start_ns, 100);
-  EXPECT_NEAR(ev[0].distance, std::sqrt(0.25 + 1e-4), 1e-12);
+  EXPECT_NEAR(ev[0].distance, 0.51, 1e-12);  // along the push
   EXPECT_EQ(ev[0].stroke, 0.5);
   // For good: back within the stroke it does not resume (the hand let go), and no second event.
   EXPECT_EQ(s.wrenchAt(400, kI, start).force_B.x(), 0.0);
@@ -112,6 +113,46 @@ TEST(SimPushSchedule, APushStopsBeyondTheStrokeFromWhereItStartedActing) {
   s.add(push(500, 0, Eigen::Vector3d(0, 2, 0)), "/person");
   EXPECT_EQ(s.wrenchAt(500, kI, start + Eigen::Vector3d(3, 0, 0)).force_B.y(), 2.0);
   EXPECT_EQ(s.wrenchAt(600, kI, start + Eigen::Vector3d(3.4, 0, 0)).force_B.y(), 2.0);
+}
+
+TEST(SimPushSchedule, TheStrokeCountsOnlyMotionAlongThePush) {
+  // A person holds a sideways push while the vehicle lands: 0.9 m of descent, 0.2 m of give
+  // along the push; the hand follows down, the push acts until touchdown. A runaway along the
+  // same push is still stopped at the stroke.
+  PushSchedule s;
+  s.setContactStroke(0.5);
+  s.add(push(0, 0, Eigen::Vector3d(0, 2, 0)), "/person");  // world +y, held
+  const Eigen::Vector3d hover(0, 0, 1.0);
+  EXPECT_EQ(s.wrenchAt(0, kI, hover).force_B.y(), 2.0);
+  EXPECT_EQ(s.wrenchAt(100, kI, hover + Eigen::Vector3d(0.0, 0.2, -0.9)).force_B.y(), 2.0);  // landed, pushed
+  // Pushed back toward the hand (the vehicle resisting harder than the hand): still in contact.
+  EXPECT_EQ(s.wrenchAt(200, kI, hover + Eigen::Vector3d(0.0, -0.7, -0.9)).force_B.y(), 2.0);
+  EXPECT_TRUE(s.takeEvents().empty());
+  EXPECT_EQ(s.wrenchAt(300, kI, hover + Eigen::Vector3d(0.3, 0.52, -0.9)).force_B.y(), 0.0);  // 0.52 m along
+  const std::vector<PushEvent> ev = s.takeEvents();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_NEAR(ev[0].distance, 0.52, 1e-12);
+  // A body-frame push is measured along its world direction now: the vehicle yawed 90 deg, body
+  // +x points along world +y.
+  PushSchedule b;
+  b.setContactStroke(0.5);
+  Push pb = push(0, 0, Eigen::Vector3d(1, 0, 0));
+  pb.world_frame = false;
+  b.add(pb, "/person");
+  Eigen::Matrix3d yawed;
+  yawed << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // R_W_B, yaw +90 deg
+  EXPECT_EQ(b.wrenchAt(0, yawed, kOrigin).force_B.x(), 1.0);
+  EXPECT_EQ(b.wrenchAt(100, yawed, Eigen::Vector3d(0.9, 0.45, 0)).force_B.x(), 1.0);  // 0.9 m across
+  EXPECT_EQ(b.wrenchAt(200, yawed, Eigen::Vector3d(0.9, 0.55, 0)).force_B.x(), 0.0);  // 0.55 m along
+  // A couple alone (no force direction) counts the whole distance.
+  PushSchedule c;
+  c.setContactStroke(0.5);
+  Push twist = push(0, 0, Eigen::Vector3d::Zero());
+  twist.torque = Eigen::Vector3d(0, 0, 0.1);
+  c.add(twist, "/person");
+  EXPECT_EQ(c.wrenchAt(0, kI, kOrigin).torque_B.z(), 0.1);
+  EXPECT_EQ(c.wrenchAt(100, kI, Eigen::Vector3d(0, 0.3, -0.39)).torque_B.z(), 0.1);  // 0.492 m
+  EXPECT_EQ(c.wrenchAt(200, kI, Eigen::Vector3d(0, 0.3, -0.41)).torque_B.z(), 0.0);  // 0.508 m
 }
 
 TEST(SimPushSchedule, ZeroStrokeIsUnbounded) {

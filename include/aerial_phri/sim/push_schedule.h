@@ -44,9 +44,11 @@ struct PushLimits {
   double max_torque = 100.0;     ///< N m, |couple| above this is rejected (default: pushLimitsForVehicle())
   double max_point = 5.0;        ///< m, |point| from the CoM
   double max_duration = 1e4;     ///< s
-  /// m, >= 0: a push acts while the CoM stays within this distance of where it was when the push
-  /// started acting; beyond, the push stops (a hand cannot follow a vehicle across a room).
-  /// 0 = unbounded.
+  /// m, >= 0: a push acts while the CoM has moved at most this far along the push's force (world
+  /// direction now) from where it was when the push started acting; beyond, the push stops (a
+  /// hand cannot keep up with a vehicle escaping along its push). Motion across the force (a
+  /// vehicle landing or sliding sideways under a held push) and back toward the hand do not count;
+  /// a couple without force counts the whole distance. 0 = unbounded.
   double contact_stroke = 0.5;
   std::string validate() const;  ///< names the field (push/max_force ...), empty if valid
 
@@ -79,7 +81,7 @@ struct PushEvent {
   std::string source;       ///< who pushed (publisher node name; "" for an unnamed source)
   int64_t start_ns = 0;     ///< the push's start
   int64_t t_ns = 0;         ///< sim time it stopped acting
-  double distance = 0.0;    ///< m, CoM from where the push started acting
+  double distance = 0.0;    ///< m, CoM along the push from where it started acting (contact_stroke)
   double stroke = 0.0;      ///< m, the contact stroke it went beyond
 };
 
@@ -90,7 +92,8 @@ struct PushEvent {
  * at time t the push with the latest start <= t is the one in force (a new push from that source
  * replaces only that source's previous one from its start; a zero wrench releases); a push with
  * positive duration stops acting at start + duration; a push stops for good when the CoM gets
- * farther than contact_stroke from its anchor, the CoM position at the first step it acted. A
+ * farther than contact_stroke along the push from its anchor, the CoM position at the first step
+ * it acted (PushLimits::contact_stroke). A
  * push that replaces one of the same source still in contact keeps that contact's anchor (the
  * same hand pushing on: streaming pushes do not let a hand follow).
  * The wrench acting is the sum over the sources (summed in source-name order, so the result does
