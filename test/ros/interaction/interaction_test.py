@@ -408,6 +408,11 @@ class InteractionTest(unittest.TestCase):
         ground_ref = max(ref_dev(r) for r in ground)
         ground_z = max(r[5][2] for r in ground)
         est_ground = rec.wrench_mean(rec.est, t_down + 0.5, 26.0)
+        # The held sideways push acts through the whole descent: the contact stroke counts motion
+        # along the push only (before, it was cut after 0.5 m of descent, about 1.7 s after `land`).
+        # wrench/true holds the ground's reaction too (from about 19.1 s), so the window is 0.6 s of
+        # the descent at 0.4-0.2 m height, after the old cut at 0.5 m of descent.
+        true_descent = rec.wrench_mean(rec.true, t_land + 2.0, t_land + 2.6)
         # Take-off again: the height overshoot above the nominal (50 ms mean, as run_hexarotor).
         zs = [r[1][2] for r in window(rows, 28.0, 40.0)]
         peak_z = max(sum(zs[i:i + 25]) / 25.0 for i in range(len(zs) - 24))
@@ -432,6 +437,8 @@ class InteractionTest(unittest.TestCase):
         print("  held push %.1f N x before `land`: displacement %.2f mm, shaped reference %.2f mm (F/K = %.1f mm)" %
               (F, 1000 * held_x, 1000 * held_ref, 1000 * F / K))
         print("  land requested at %.3f s, touchdown (disarmed) at %.3f s, take-off at %.3f s" % (t_land, t_down, t_up))
+        print("  wrench/true f_x 2.0-2.6 s after `land` %.4f N (the held push %.1f N; before the stroke "
+              "counted only motion along the push: 0 after 0.5 m of descent)" % (true_descent[0], F))
         print("  landing: largest change of the shaped offset per state %.3f mm (a decay, no step)" % (1000 * ref_step))
         print("  on the ground: reference off the nominal by at most %.4f mm, reference height at most %.4f m "
               "(requirement: the nominal; before the fix nominal + 0.3 m, saturated)" % (1000 * ground_ref, ground_z))
@@ -446,6 +453,7 @@ class InteractionTest(unittest.TestCase):
         # Bounds: the measured value (printed) plus a margin; the issue's own bound printed beside.
         self.assertGreater(held_ref, 0.8 * F / K)  # it complied before the land request (44.4 mm)
         self.assertLess(t_land, 16.1)
+        self.assertAlmostEqual(true_descent[0], F, delta=1e-3)  # 1.5000 N measured: the push acts
         self.assertLess(ref_step, 1.5e-4)  # 0.108 mm measured: the decay's peak speed w e0 / e x 2 ms
         self.assertLess(ground_ref, 1e-6)  # the nominal on the ground (1e-6: the quaternion round trip)
         self.assertLess(ground_z, Z_NOM + 1e-9)
