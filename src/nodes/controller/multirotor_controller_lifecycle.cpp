@@ -1,159 +1,114 @@
-// multirotor_controller: the lifecycle (disarmed -> armed -> landing / failsafe / blind ->
-// disarmed), the watchdog that drives the blind failsafe, and the takeoff / land services.
+// multirotor_controller: the takeoff / land services, the watchdog timer that drives the
+// participant's blind failsafe, free-running latency figures and the real-time settings.
 #include "multirotor_controller.h"
 
 #include <algorithm>
-#include <cmath>
-#include <string>
+#include <cerrno>
+#include <cstring>
+#include <thread>
+#include <utility>
 
-#include <std_msgs/String.h>
-
-#include "aerial_phri/common/so3.h"
-#include "common/log_throttle.h"
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
 
 namespace aerial_phri {
 
-namespace {
-
-const char* modeName(MultirotorController::Mode m) {
-  switch (m) {
-    case MultirotorController::Mode::kDisarmed: return "disarmed";
-    case MultirotorController::Mode::kArmed: return "armed";
-    case MultirotorController::Mode::kLanding: return "landing";
-    case MultirotorController::Mode::kFailsafe: return "failsafe";
-    case MultirotorController::Mode::kBlind: return "blind_failsafe";
-    case MultirotorController::Mode::kCrashed: return "crashed";
-    case MultirotorController::Mode::kGeofence: return "geofence";
-  }
-  return "?";
+bool MultirotorController::onTakeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  const lockstep::ControllerReply r = core_->takeoff();
+  flush();
+  res.success = r.success;
+  res.message = r.message;
+  return true;
 }
 
-}  // namespace
-
-void MultirotorController::setMode(Mode mode, const std::string& why) {
-  if (mode == mode_ && why != "start-up") return;
-  mode_ = mode;
-  ROS_INFO("multirotor_controller: %s (%s)", modeName(mode), why.c_str());
-  std_msgs::String s;
-  s.data = modeName(mode);
-  status_pub_.publish(s);
-  // Stamped with the last state the controller stepped on: a participant answering t_k uses the
-  // newest status stamped before t_k, so a change inside a step reaches it at the next state.
-  aerial_phri::ControllerStatus st;
-  st.header.stamp = have_step_ ? step_stamp_ : (have_state_ ? state_stamp_ : ros::Time(0));
-  st.mode = s.data;
-  st.armed = armedMode();
-  st.reason = why;
-  state_pub_.publish(st);
+bool MultirotorController::onLand(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  const lockstep::ControllerReply r = core_->land();
+  flush();
+  res.success = r.success;
+  res.message = r.message;
+  return true;
 }
 
 void MultirotorController::onWatchdog(const ros::TimerEvent&) {
   if (!params_.lockstep) reportLatency();
   const ros::Time now = ros::Time::now();
-  if (!armedMode() || !have_odometry_) return;
-  const double odometry_age = (now - odometry_stamp_).toSec();
-  const double imu_age = have_imu_ ? (now - imu_stamp_).toSec() : odometry_age;
-  if (mode_ == Mode::kBlind) {
-    if ((now - blind_start_).toSec() >= params_.blind_duration) {
-      blind_command_.setZero();
-      last_safe_command_.setZero();
-      law_->reset();
-      setMode(Mode::kDisarmed, "blind failsafe over: motors off");
-    }
-    // Not an answer to a state (none came): the barrier never sees it (see the file comment).
-    publishCommand(now, holdCommand());
-    return;
+  Eigen::VectorXd omega;
+  const bool due = core_->tick(static_cast<int64_t>(now.toNSec()), &omega);
+  flush();
+  // Not an answer to a state (none came): the barrier never sees it (multirotor_controller.h).
+  if (due) publishCommand(now, omega);
+}
+
+void MultirotorController::applyMemoryLock() {
+  // No page fault on the control path: every page now and later stays in RAM (process-wide).
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0)
+    ROS_INFO("multirotor_controller: ~lock_memory: memory locked (mlockall)");
+  else
+    ROS_WARN("multirotor_controller: ~lock_memory: mlockall failed: %s (%s): memory not locked "
+             "(needs CAP_IPC_LOCK or `ulimit -l unlimited`)", std::strerror(errno),
+             errno == EPERM || errno == ENOMEM ? "not permitted" : "error");
+}
+
+void MultirotorController::applyRealtimeSettings() {
+  realtime_applied_ = true;
+  if (params_.realtime_priority > 0) {
+    // The thread that runs the state callbacks (the node's spinner; a nodelet manager's worker).
+    sched_param sp{};
+    sp.sched_priority = params_.realtime_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (rc == 0)
+      ROS_INFO("multirotor_controller: ~realtime_priority: control thread SCHED_FIFO priority %d",
+               params_.realtime_priority);
+    else
+      ROS_WARN("multirotor_controller: ~realtime_priority %d: pthread_setschedparam(SCHED_FIFO) "
+               "failed: %s (%s): normal priority (needs CAP_SYS_NICE or an rtprio limit, e.g. "
+               "`ulimit -r 99`)", params_.realtime_priority, std::strerror(rc),
+               rc == EPERM ? "EPERM, not permitted" : "error");
   }
-  if (odometry_age > params_.stale_odometry_timeout && imu_age > params_.imu_timeout) {
-    enterBlind(now);
-    publishCommand(now, blind_command_);
-    return;
+}
+
+void MultirotorController::recordLatency(const ros::Time& stamp, const ros::WallTime& wall_in) {
+  // Free-running only (wall-clock figures never enter a lockstep run): the reaction (odometry
+  // callback entry -> command published, wall) and the state's age on arrival (ROS time).
+  ++stats_states_;
+  if (reaction_s_.size() < 100000) {
+    reaction_s_.push_back((ros::WallTime::now() - wall_in).toSec());
+    age_s_.push_back((ros::Time::now() - stamp).toSec());
   }
-  if (have_imu_ && imu_age > params_.imu_timeout)
-    AERIAL_PHRI_WARN_THROTTLE(params_.warn_throttle_period,
-                              "multirotor_controller: imu stale for %.3f s (> ~imu_timeout %.3f "
-                              "s): no IMU failsafe if odometry stops", imu_age,
-                              params_.imu_timeout);
 }
 
-void MultirotorController::enterBlind(const ros::Time& now) {
-  // Level, no torque, a little less thrust than the law last asked for (clamped around m g):
-  // a descent of about (1 - fraction) g, bounded in time.
-  const double mg = model_.mass * kGravity;
-  const double hover = have_hover_thrust_ ? hover_thrust_ : mg;
-  blind_thrust_ = params_.blind_thrust_fraction * std::max(0.8 * mg, std::min(1.2 * mg, hover));
-  blind_yaw_ = rollPitchYaw(odometry_state_.R_W_B)(2);
-  BodyWrench w;
-  w.force_B = Eigen::Vector3d(0.0, 0.0, blind_thrust_);
-  w.torque_B = have_hover_thrust_ ? hover_torque_B_ : Eigen::Vector3d::Zero();
-  blind_command_ = allocator_->allocate(w) ? allocator_->omega() : last_safe_command_;
-  blind_start_ = now;
-  ROS_ERROR("multirotor_controller: odometry stale for %.3f s (> ~stale_odometry_timeout %.3f s) "
-            "and imu for %.3f s (> ~imu_timeout %.3f s): blind failsafe, the trim torque (%.4f, "
-            "%.4f, %.4f) N m learnt in flight and %.3f N (%.2f of the hover thrust) for %.2f s, then motors off",
-            (now - odometry_stamp_).toSec(), params_.stale_odometry_timeout,
-            have_imu_ ? (now - imu_stamp_).toSec() : -1.0, params_.imu_timeout, w.torque_B.x(),
-            w.torque_B.y(), w.torque_B.z(), blind_thrust_,
-            params_.blind_thrust_fraction, params_.blind_duration);
-  setMode(Mode::kBlind, "odometry and imu stale");
-}
-
-TrajectoryPoint MultirotorController::descentReference(const ros::Time& stamp) const {
-  TrajectoryPoint r;
-  const double tau = std::max(0.0, (stamp - descent_start_).toSec());
-  r.p_W = descent_origin_W_ - params_.descent_speed * tau * Eigen::Vector3d::UnitZ();
-  r.v_W = -params_.descent_speed * Eigen::Vector3d::UnitZ();
-  r.R_W_B = rotationFromRollPitchYaw(0.0, 0.0, descent_yaw_);
-  return r;
-}
-
-void MultirotorController::enterDescent(Mode mode, const ros::Time& stamp, const ControlState& x,
-                                        const char* why) {
-  descent_start_ = stamp;
-  descent_origin_W_ = x.p_W;
-  descent_yaw_ = rollPitchYaw(x.R_W_B)(2);
-  setMode(mode, why);
-}
-
-bool MultirotorController::onTakeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  if (mode_ == Mode::kArmed) {
-    res.success = true;
-    res.message = "already armed";
-  } else if (mode_ != Mode::kDisarmed && mode_ != Mode::kCrashed) {
-    res.success = false;
-    res.message = std::string("cannot take off while ") + modeName(mode_);
-  } else if (!have_odometry_ || (have_imu_ && odometryStale(imu_stamp_))) {
-    res.success = false;
-    res.message = "no fresh odometry";
-  } else if (odometry_state_.R_W_B(2, 2) < std::cos(params_.loss_of_control.max_tilt)) {
-    // Crashed upside down or on its side: arming would only spin the rotors into the ground.
-    res.success = false;
-    res.message = "tilted " + std::to_string(std::acos(std::max(-1.0, odometry_state_.R_W_B(2, 2)))) +
-                  " rad (> loss_of_control/max_tilt): set the vehicle upright first";
-  } else {
-    // A crashed vehicle re-arms only here (an explicit takeoff): monitor and fence start afresh.
-    const bool after_crash = mode_ == Mode::kCrashed;
-    law_->reset();
-    monitor_->reset();
-    geofence_->reset();
-    setMode(Mode::kArmed, after_crash ? "takeoff after a crash" : "takeoff");
-    res.success = true;
-    res.message = "armed: climbing to the reference";
-  }
-  return true;
-}
-
-bool MultirotorController::onLand(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  if (mode_ == Mode::kArmed || mode_ == Mode::kGeofence) {
-    enterDescent(Mode::kLanding, have_step_ ? step_stamp_ : odometry_stamp_, odometry_state_,
-                 "land requested");
-    res.success = true;
-    res.message = "landing";
-  } else {
-    res.success = mode_ != Mode::kFailsafe && mode_ != Mode::kBlind;
-    res.message = std::string("already ") + modeName(mode_);
-  }
-  return true;
+void MultirotorController::reportLatency() {
+  const ros::WallTime now = ros::WallTime::now();
+  if (stats_start_.isZero()) stats_start_ = now;
+  if ((now - stats_start_).toSec() < 10.0 || reaction_s_.empty()) return;
+  auto pct = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+  };
+  const double r50 = pct(reaction_s_, 0.5), r99 = pct(reaction_s_, 0.99), rmax = pct(reaction_s_, 1.0);
+  const double a50 = pct(age_s_, 0.5), a99 = pct(age_s_, 0.99), amax = pct(age_s_, 1.0);
+  ROS_INFO("multirotor_controller: free-running, last %.1f s: %lu states answered; state -> "
+           "command (callback to publish) p50 %.3f ms, p99 %.3f ms, max %.3f ms; state age on "
+           "arrival p50 %.3f ms, p99 %.3f ms, max %.3f ms; %lu stale, %lu future states in total",
+           (now - stats_start_).toSec(), static_cast<unsigned long>(stats_states_), 1e3 * r50,
+           1e3 * r99, 1e3 * rmax, 1e3 * a50, 1e3 * a99, 1e3 * amax,
+           static_cast<unsigned long>(stale_states_), static_cast<unsigned long>(future_states_));
+  // For bench/realtime_latency.py: ~stats/... (ms, counts) of the last window. On a thread of its
+  // own: a parameter call is a round trip to the master (a Python process, slow under load),
+  // which must never hold up the control path (seen: 0.2 s without commands).
+  const std::vector<std::pair<std::string, double>> values = {
+      {"window_s", (now - stats_start_).toSec()}, {"states", static_cast<double>(stats_states_)},
+      {"reaction_p50_ms", 1e3 * r50}, {"reaction_p99_ms", 1e3 * r99}, {"reaction_max_ms", 1e3 * rmax},
+      {"age_p50_ms", 1e3 * a50}, {"age_p99_ms", 1e3 * a99}, {"age_max_ms", 1e3 * amax}};
+  ros::NodeHandle pnh = pnh_;
+  std::thread([pnh, values]() mutable {
+    for (const auto& kv : values) pnh.setParam("stats/" + kv.first, kv.second);
+  }).detach();
+  stats_start_ = now;
+  stats_states_ = 0;
+  reaction_s_.clear();
+  age_s_.clear();
 }
 
 }  // namespace aerial_phri

@@ -12,6 +12,7 @@
 
 #include <ode/ode.h>
 
+#include "aerial_phri/lockstep/controller_participant.h"
 #include "aerial_phri/sim/ode_world.h"
 #include "aerial_phri/sim/rotor_command_queue.h"
 #include "lockstep_participants.h"
@@ -91,7 +92,8 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   Eigen::VectorXd omega_due;
 
   // --- the participants -----------------------------------------------------------------------------
-  LockstepController controller(sc.model, sc.gains, sc.controller);
+  // The controller is the node's own class (it scales the URDF model by the settings itself).
+  lockstep::ControllerParticipant controller(sc.vehicle, sc.gains, sc.controller);
   LockstepTrajectory trajectory(sc.timeline);
   std::unique_ptr<LockstepObserver> observer;
   if (sc.use_observer) observer.reset(new LockstepObserver(sc.model, sc.observer, sc.observer_stale_timeout));
@@ -100,14 +102,7 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   if (o.start_hovering) controller.armAtStart();
   // The controller's mode as controller/state carries it (its start-up state, latched, before
   // any state; then each change, stamped with the state it stepped on last: see below).
-  auto controllerMode = [&controller] {
-    if (controller.armed()) return ControllerMode::kArmed;
-    if (controller.disarmed()) return ControllerMode::kDisarmed;
-    if (controller.crashed()) return ControllerMode::kCrashed;
-    if (controller.geofenceHold()) return ControllerMode::kGeofence;
-    return ControllerMode::kLanding;
-  };
-  if (admittance) admittance->controllerMode(std::numeric_limits<int64_t>::min(), controllerMode());
+  if (admittance) admittance->controllerMode(std::numeric_limits<int64_t>::min(), controller.mode());
   const bool acceleration = sc.use_observer && sc.observer.mode == "acceleration";
   bool tare_requested = o.tare_at < 0.0;
 
@@ -132,8 +127,9 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     if (!readOdometry(out.odometry, &x.p_W, &x.R_W_B, &v_B, &x.omega_B))
       throw std::runtime_error("state t = " + std::to_string(1e-9 * t) + " s is not a valid odometry");
     x.v_W = x.R_W_B * v_B;
+    controller.odometry(t, x);
     out.command = controller.answer(t, x);
-    out.armed = controller.armed();
+    out.armed = controller.mode() == ControllerMode::kArmed;
     out.allocation_saturated = controller.allocationSaturated();
     actions.clear();
     out.nominal = trajectory.answer(t, out.odometry.p_W, &actions);
@@ -164,18 +160,23 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     if (admittance) {
       // setMode inside the step of t_k or inside takeoff / land while the trajectory answers t_k:
       // stamped t_k, so the admittance uses it from t_{k+1} on.
-      admittance->controllerMode(t, controllerMode());
+      admittance->controllerMode(t, controller.mode());
       admittance->nominal(t, out.nominal);
       if (observer) admittance->estimate(t, out.estimate_B);
       if (out.tared) admittance->bias(t);
     }
     controller.reference(t, out.reference);
+    // reference/nominal, the controller's fallback, is its own topic only with the admittance.
+    if (admittance) controller.nominal(t, out.nominal);
     // Disturbance feedback cancels the untared estimate (flight.launch), so a tare does not step it.
     if (observer && sc.controller.disturbance_feedback) controller.estimate(t, out.estimate_untared_B);
     // multirotor_sim onCommand: clamp to omega_max, act from t_k + delay.
     Eigen::VectorXd omega = out.command;
     for (int i = 0; i < omega.size(); ++i) omega(i) = std::min(omega(i), sc.vehicle.rotors[i].omega_max);
     commands.push(t, t + sc.command_delay_ns, omega);
+    // What the node logs (throttled) the batch drops; mode changes reach the admittance above.
+    controller.events().take();
+    controller.takeModeChanges();
     if (command_timed_out) command_timed_out = false;
 
     if (timing) {

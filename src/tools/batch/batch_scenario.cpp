@@ -172,59 +172,22 @@ Scenario loadScenario(const ScenarioOptions& o) {
     if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance))
       fail("override `" + kv.first + "`: the scenario runs no " + node);
   }
-  const Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml", "controller", o);
+  Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml", "controller", o);
   for (const std::string& key : c.src.keys()) {
     const std::string prefix = o.law + "/";
     if (key.compare(0, prefix.size(), prefix) == 0) s.gains[key.substr(prefix.size())] = c.nums(key);
   }
-  ControllerSettings& cs = s.controller;
-  cs.law = o.law;
-  cs.reference_timeout = c.num("reference_timeout", cs.reference_timeout);
-  cs.descent_speed = c.num("descent_speed", cs.descent_speed);
-  cs.touchdown_lag = c.num("touchdown_lag", cs.touchdown_lag);
-  cs.disturbance_feedback = o.disturbance_feedback;  // flight.launch sets it from its argument
-  {  // disturbance_feedback_shaping/ (include/aerial_phri/control/disturbance_feedback.h)
-    DisturbanceFeedbackParams& f = cs.disturbance_feedback_shaping;
-    const std::string k = "disturbance_feedback_shaping/";
-    f.gain = c.num(k + "gain", f.gain);
-    f.lead = c.num(k + "lead", f.lead);
-    f.lag = c.num(k + "lag", f.lag);
-    f.cutoff_hz = c.num(k + "cutoff_hz", f.cutoff_hz);
-    f.persistence = c.num(k + "persistence", f.persistence);
-    f.ramp = c.num(k + "ramp", f.ramp);
-    f.deadband_force = c.num(k + "deadband_force", f.deadband_force);
-    f.deadband_torque = c.num(k + "deadband_torque", f.deadband_torque);
-    const std::string e = f.validate();
-    if (!e.empty()) fail(c.file + ": " + e);
-  }
-  cs.estimate_timeout = c.num("estimate_timeout", cs.estimate_timeout);
-  cs.estimate_max_force = c.num("estimate_max_force", cs.estimate_max_force);
-  cs.estimate_max_torque = c.num("estimate_max_torque", cs.estimate_max_torque);
-  auto lim3 = [&](const char* key, Eigen::Vector3d* v) {
-    const std::string k = std::string("reference_limits/") + key;
-    *v = c.vec3(k, *v);
+  // flight.launch's <param>s from its arguments: the law, the model scale, disturbance_feedback.
+  // Set before the YAML is loaded there, so a key of the file (or a --set) wins over them.
+  auto launchParam = [&](const std::string& key, auto value) {
+    if (!c.src.has(key)) c.src.set(key, value);
   };
-  lim3("workspace_min", &cs.limits.workspace_min_W);
-  lim3("workspace_max", &cs.limits.workspace_max_W);
-  cs.limits.max_speed = c.num("reference_limits/max_speed", cs.limits.max_speed);
-  cs.limits.max_acceleration = c.num("reference_limits/max_acceleration", cs.limits.max_acceleration);
-  cs.limits.max_tilt = c.num("reference_limits/max_tilt", cs.limits.max_tilt);
-  LossOfControlParams& lc = cs.loss_of_control;  // multirotor_controller_setup.cpp
-  lc.enabled = c.flag("loss_of_control/enabled", lc.enabled);
-  lc.max_tilt = c.num("loss_of_control/max_tilt", lc.max_tilt);
-  lc.tilt_time = c.num("loss_of_control/tilt_time", lc.tilt_time);
-  lc.max_rate = c.num("loss_of_control/max_rate", lc.max_rate);
-  lc.rate_time = c.num("loss_of_control/rate_time", lc.rate_time);
-  lc.impact_speed = c.num("loss_of_control/impact_speed", lc.impact_speed);
-  lc.impact_window = c.num("loss_of_control/impact_window", lc.impact_window);
-  lc.impact_altitude = c.num("loss_of_control/impact_altitude", lc.impact_altitude);
-  lc.ground_z = c.num("loss_of_control/ground_z", lc.ground_z);
-  lc.saturation_time = c.num("loss_of_control/saturation_time", lc.saturation_time);
-  lc.runaway_distance = c.num("loss_of_control/runaway_distance", lc.runaway_distance);
-  lc.runaway_time = c.num("loss_of_control/runaway_time", lc.runaway_time);
-  cs.geofence.enabled = c.flag("geofence/enabled", cs.geofence.enabled);
-  cs.geofence.margin = c.num("geofence/margin", cs.geofence.margin);
-  cs.geofence.dwell = c.num("geofence/dwell", cs.geofence.dwell);
+  launchParam("law", "\"" + o.law + "\"");
+  launchParam("model_mass_scale", o.model_scale);
+  launchParam("model_inertia_scale", o.model_scale);
+  launchParam("disturbance_feedback", o.disturbance_feedback);
+  // The node's reader, the node's keys, defaults and bounds (controller_settings.h).
+  s.controller = lockstep::readControllerSettings(c.src);
   c.checkOverridesRead();
 
   // --- observer: config/<vehicle>_observer.yaml ------------------------------------------------

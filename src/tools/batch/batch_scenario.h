@@ -22,6 +22,7 @@
 #include "aerial_phri/control/controller_gains.h"
 #include "aerial_phri/estimation/wrench_observer_params.h"
 #include "aerial_phri/interaction/admittance_params.h"
+#include "aerial_phri/lockstep/controller_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
 #include "aerial_phri/sim/collision_shape.h"
 #include "aerial_phri/sim/push_schedule.h"
@@ -81,7 +82,7 @@ struct Scenario {
   // Participants.
   VehicleParams model;                   ///< the controller's and observer's (scaled)
   GainMap gains;
-  ControllerSettings controller;
+  lockstep::ControllerSettings controller;  ///< readControllerSettings of the controller's YAML (as the node)
   Timeline timeline;
   bool use_observer = true;
   WrenchObserverParams observer;

@@ -1,12 +1,13 @@
 #pragma once
 /**
  * @file lockstep_participants.h
- * @brief The four lockstep participants of flight.launch (controller, trajectory player, wrench
- *        observer, admittance) as the batch runner runs them: the same core classes, fed in the
- *        same order with the same numbers as the ROS nodes feed them, without ROS.
+ * @brief The lockstep participants of flight.launch (trajectory player, wrench observer,
+ *        admittance) as the batch runner runs them: the same core classes, fed in the same order
+ *        with the same numbers as the ROS nodes feed them, without ROS. The controller is no
+ *        replica: the node and the batch runner both run lockstep::ControllerParticipant
+ *        (include/aerial_phri/lockstep/controller_participant.h).
  *
- * Each mirrors the lockstep path of its node (src/nodes/controller/multirotor_controller.cpp,
- * trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
+ * Each mirrors the lockstep path of its node (trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
  * computed from the state t_k and the other participants' outputs stamped t_{k-1}; the runner
  * delivers each output after every participant answered t_k, which is what the nodes' "newest
  * stamped before t_k" and pending_ logic amount to when every answer arrives. What the nodes do
@@ -26,13 +27,7 @@
 
 #include <Eigen/Core>
 
-#include "aerial_phri/control/allocator.h"
 #include "aerial_phri/control/controller_gains.h"
-#include "aerial_phri/control/disturbance_feedback.h"
-#include "aerial_phri/control/geofence.h"
-#include "aerial_phri/control/loss_of_control_monitor.h"
-#include "aerial_phri/control/reference_limits.h"
-#include "aerial_phri/control/wrench_controller.h"
 #include "aerial_phri/estimation/wrench_observer.h"
 #include "aerial_phri/interaction/admittance.h"
 #include "aerial_phri/interaction/admittance_engagement.h"
@@ -40,92 +35,6 @@
 
 namespace aerial_phri {
 namespace batch {
-
-/// The controller node's behaviour settings the lockstep path uses (multirotor_controller_params.h).
-struct ControllerSettings {
-  std::string law = "super_twisting";
-  double reference_timeout = 0.1;  ///< s
-  double descent_speed = 0.3;      ///< m/s
-  double touchdown_lag = 0.2;      ///< m
-  bool disturbance_feedback = false;
-  DisturbanceFeedbackParams disturbance_feedback_shaping;  ///< ~disturbance_feedback_shaping/
-  double estimate_timeout = 0.05;            ///< s
-  double estimate_max_force = 0.0;           ///< N, 0: twice the rotors' maximum
-  double estimate_max_torque = 0.0;          ///< N m, 0: twice the rotors' maximum
-  ReferenceLimitsParams limits;
-  LossOfControlParams loss_of_control;  ///< `loss_of_control/...`
-  GeofenceParams geofence;              ///< `geofence/...` (its box: limits.workspace_*)
-};
-
-/// MultirotorController's lockstep path: takeoff / land, the reference and the estimate stamped
-/// before t_k, disturbance feedback, the law, the allocator.
-class LockstepController {
- public:
-  /// model: the controller's (scaled) model. Throws std::runtime_error naming the parameter.
-  LockstepController(const VehicleParams& model, const GainMap& gains, const ControllerSettings& settings);
-
-  /// onTakeoff: armed from the next state (refused, false, before the first state).
-  bool takeoff();
-  /// Armed before the first state (a run that starts hovering; the node cannot do this).
-  void armAtStart();
-  /// onLand: descent from the last state.
-  void land();
-  /// onReference after fromReferenceMsg (the point as read from the message).
-  void reference(int64_t stamp_ns, const TrajectoryPoint& point);
-  /// onEstimate: a bad or absurd estimate counts as zero.
-  void estimate(int64_t stamp_ns, const BodyWrench& w);
-  /// onOdometry -> step(): the rotor speed command answering state stamp_ns (rad/s).
-  const Eigen::VectorXd& answer(int64_t stamp_ns, const ControlState& x);
-
-  bool armed() const { return mode_ == Mode::kArmed; }
-  bool disarmed() const { return mode_ == Mode::kDisarmed; }
-  /// Loss of control detected (mode crashed, rotors off), geofence breached.
-  bool crashed() const { return mode_ == Mode::kCrashed; }
-  /// Holding at the geofence (mode `geofence`), before its landing.
-  bool geofenceHold() const { return mode_ == Mode::kGeofence; }
-  bool geofenceBreached() const { return geofence_->breached(); }
-  bool allocationSaturated() const { return saturated_; }
-  const WrenchController& law() const { return *law_; }
-
- private:
-  enum class Mode { kDisarmed, kArmed, kLanding, kCrashed, kGeofence };
-  struct Stamped {
-    int64_t stamp;
-    TrajectoryPoint point;
-  };
-  struct StampedWrench {
-    int64_t stamp;
-    Eigen::Vector3d force_B, torque_B;
-  };
-  TrajectoryPoint referenceFor(int64_t stamp, const ControlState& x);
-  void applyDisturbanceFeedback(int64_t stamp, const ControlState& x, double dt);
-  TrajectoryPoint descentReference(int64_t stamp) const;
-  void enterLanding(int64_t stamp, const ControlState& x);
-  bool checkSafety(const ControlState& x, const TrajectoryPoint& point, double dt);
-
-  ControllerSettings settings_;
-  VehicleParams model_;
-  std::unique_ptr<WrenchController> law_;
-  std::unique_ptr<Allocator> allocator_;
-  std::unique_ptr<ReferenceLimits> limits_;
-  std::unique_ptr<LossOfControlMonitor> monitor_;
-  std::unique_ptr<Geofence> geofence_;
-  double geofence_yaw_ = 0.0;
-  double estimate_max_force_ = 0.0, estimate_max_torque_ = 0.0;
-  Mode mode_ = Mode::kDisarmed;
-  std::deque<Stamped> references_;
-  std::deque<StampedWrench> estimates_;
-  DisturbanceFeedback feedback_;
-  bool have_step_ = false;
-  int64_t step_stamp_ = 0;
-  bool have_odometry_ = false;
-  ControlState odometry_state_;
-  Eigen::VectorXd last_safe_command_, answer_;
-  int64_t descent_start_ = 0;
-  Eigen::Vector3d descent_origin_W_ = Eigen::Vector3d::Zero();
-  double descent_yaw_ = 0.0;
-  bool saturated_ = false;
-};
 
 /// TrajectoryPlayer::onOdometry: the timeline sample for t_k - t_0 and the timeline's actions.
 class LockstepTrajectory {

@@ -61,6 +61,7 @@ TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run
   sc.options.model_scale = r.model_scale;
   sc.options.noise_seed = r.seed;
   sc.model = scaledModel(sc.vehicle, r.model_scale, r.model_scale);
+  sc.controller.model_mass_scale = sc.controller.model_inertia_scale = r.model_scale;  // the participant scales
   const ScenarioOptions& o = sc.options;
   r.compliant = o.compliant;
   const Eigen::Vector3d F_W = r.force * r.direction_W;
