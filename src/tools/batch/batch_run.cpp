@@ -166,6 +166,8 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
       if (out.tared) admittance->bias(t);
     }
     controller.reference(t, out.reference);
+    // The haptic mode's accelerometer (imu t_k, used from t_{k+1}: the hand-hold detector).
+    if (sc.controller.haptic.enabled) controller.hapticImu(t, out.odometry.specific_force_B);
     // reference/nominal, the controller's fallback, is its own topic only with the admittance.
     if (admittance) controller.nominal(t, out.nominal);
     // Disturbance feedback cancels the untared estimate (flight.launch), so a tare does not step it.
