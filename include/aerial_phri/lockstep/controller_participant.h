@@ -174,7 +174,7 @@ class ControllerParticipant {
   /// Absurd-estimate bounds in use (N, N m): the settings', or twice the rotors' maximum.
   double estimateMaxForce() const { return estimate_max_force_; }
   double estimateMaxTorque() const { return estimate_max_torque_; }
-  /// Hover thrust (N, body z) and trim torque (N m, body) learnt while armed.
+  /// Hover thrust learnt while armed (N, body z; the blind failsafe holds a fraction of it).
   double hoverThrust() const { return hover_thrust_; }
 
  private:
