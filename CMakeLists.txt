@@ -25,6 +25,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
+# The Python API's pure-Python part (setup.py, python/aerial_phri/) merges with the generated
+# aerial_phri.msg / aerial_phri.cfg: catkin requires this before generate_messages (cmake/python.cmake).
+catkin_python_setup()
+
 add_message_files(FILES RotorSpeeds.msg Push.msg AppliedPush.msg AttitudeThrust.msg ControllerStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # Live tuning (docs/live_tuning.md): cfg/*.cfg read their ranges from the one table the start-up

@@ -17,6 +17,9 @@
   <build_depend>urdfdom</build_depend>
   <build_depend>tinyxml2</build_depend>
   <build_depend>libode-dev</build_depend>
+  <build_depend>pybind11-dev</build_depend>
+  <test_depend>python3-pytest</test_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <depend>yaml-cpp</depend>
   <exec_depend>message_runtime</exec_depend>
 
