@@ -160,6 +160,11 @@ ScenarioOptions toScenarioOptions(const py::dict& options, ScenarioOptions o, co
       }
     }
   }
+  // The loader's range checks (batch_scenario.cpp), here with the key's name.
+  if (options.contains("duration") && !(o.duration > 0.0))
+    valueError(what + "['duration'] must be > 0 s, got " + yamlNumber(o.duration));
+  if (options.contains("model_scale") && !(o.model_scale >= 0.2 && o.model_scale <= 5.0))
+    valueError(what + "['model_scale'] must be in [0.2, 5], got " + yamlNumber(o.model_scale));
   return o;
 }
 
