@@ -9,7 +9,7 @@ and numpy load on first use of a name below (PEP 562 module ``__getattr__``).
 __all__ = [
     "run_trials", "trial_columns", "sweep_defaults", "trial_range_defaults",
     "Scenario", "ScenarioResult", "scenario_defaults",
-    "VehicleModel", "Allocator", "MomentumObserver", "AccelerationEstimator", "WrenchObserver",
+    "VehicleModel", "Allocator", "load_vehicle", "MomentumObserver", "AccelerationEstimator", "WrenchObserver",
     "Admittance", "ParameterTypeError", "package_dir",
 ]
 
@@ -18,7 +18,7 @@ _LAZY = {
     "run_trials": "sweep", "trial_columns": "sweep", "sweep_defaults": "sweep",
     "trial_range_defaults": "sweep",
     "Scenario": "scenario", "ScenarioResult": "scenario", "scenario_defaults": "scenario",
-    "VehicleModel": "model", "Allocator": "model",
+    "VehicleModel": "model", "Allocator": "model", "load_vehicle": "model",
     "MomentumObserver": "estimation", "AccelerationEstimator": "estimation", "WrenchObserver": "estimation",
     "Admittance": "interaction",
     "ParameterTypeError": "_errors", "package_dir": "_paths",

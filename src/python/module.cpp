@@ -9,6 +9,10 @@ namespace py = pybind11;
 namespace aerial_phri {
 namespace python {
 void bindBatch(py::module_& m);
+void bindModel(py::module_& m);
+void bindAllocator(py::module_& m);
+void bindEstimation(py::module_& m);
+void bindInteraction(py::module_& m);
 }  // namespace python
 }  // namespace aerial_phri
 
@@ -18,5 +22,9 @@ PYBIND11_MODULE(_core, m) {
 #ifdef AERIAL_PHRI_SOURCE_DIR
   m.attr("SOURCE_DIR") = AERIAL_PHRI_SOURCE_DIR;
 #endif
+  aerial_phri::python::bindModel(m);
+  aerial_phri::python::bindAllocator(m);
+  aerial_phri::python::bindEstimation(m);
+  aerial_phri::python::bindInteraction(m);
   aerial_phri::python::bindBatch(m);
 }
