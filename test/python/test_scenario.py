@@ -48,18 +48,18 @@ def test_main_scenario_equals_the_batch_run(batch_bin, pkg_dir, tmp_path):
 
 def test_hover_push_with_overrides_equals_the_batch_run(batch_bin, pkg_dir, tmp_path):
     pushes = tmp_path / "pushes.yaml"
-    pushes.write_text("pushes:\n  - {t: 2.5, duration: 2.0, force: [1.5, 0.0, 0.0], frame: world}\n")
+    pushes.write_text("pushes:\n  - {t: 4.0, duration: 1.5, force: [1.5, 0.0, 0.0], frame: world}\n")
     trace = tmp_path / "trace.csv"
-    batch_bin("run", "--pkg", pkg_dir, "--hover", "true", "--duration", 6, "--tare-at", 0.5, "--pushes", pushes,
+    batch_bin("run", "--pkg", pkg_dir, "--hover", "true", "--duration", 6, "--tare-at", 2.5, "--pushes", pushes,
               "--law", "feedback_linearization", "--observer", "acceleration",
               "--set", "admittance/stiffness=[20,20,20,2,2,2]", "--trace", trace)
-    common = dict(start_hovering=True, duration=6.0, tare_at=0.5, law="feedback_linearization",
+    common = dict(start_hovering=True, duration=6.0, tare_at=2.5, law="feedback_linearization",
                   observer="acceleration", overrides={"admittance/stiffness": [20, 20, 20, 2, 2, 2]})
     from_file = aerial_phri.Scenario(pushes_file=str(pushes), **common).run()
     assert_bit_identical(from_file, trace)
     # the same push given as a list is the same run
     from_list = aerial_phri.Scenario(pushes_file="none", **common,
-                                     pushes=[{"t": 2.5, "duration": 2.0, "force": [1.5, 0, 0]}]).run()
+                                     pushes=[{"t": 4.0, "duration": 1.5, "force": [1.5, 0, 0]}]).run()
     assert_bit_identical(from_list, trace)
     assert np.abs(from_list.push_B[:, 0]).max() == pytest.approx(1.5)
 
