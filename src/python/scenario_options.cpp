@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <sstream>
 
+#include "aerial_phri/control/controller_factory.h"
 #include "python_errors.h"
 
 namespace py = pybind11;
@@ -160,7 +161,19 @@ ScenarioOptions toScenarioOptions(const py::dict& options, ScenarioOptions o, co
       }
     }
   }
-  // The loader's range checks (batch_scenario.cpp), here with the key's name.
+  // The loader's checks (batch_scenario.cpp), here with the key's name (the loader would name the
+  // file it did not find); the laws from the one list the controller factory builds from.
+  if (options.contains("law")) {
+    std::string known;
+    bool ok = false;
+    for (const std::string& l : controllerLawNames()) {
+      known += (known.empty() ? "" : ", ") + l;
+      ok = ok || l == o.law;
+    }
+    if (!ok) valueError(what + "['law'] must be one of " + known + ", got '" + o.law + "'");
+  }
+  if (options.contains("observer") && o.observer != "momentum" && o.observer != "acceleration" && o.observer != "none")
+    valueError(what + "['observer'] must be momentum, acceleration or none, got '" + o.observer + "'");
   if (options.contains("duration") && !(o.duration > 0.0))
     valueError(what + "['duration'] must be > 0 s, got " + yamlNumber(o.duration));
   if (options.contains("model_scale") && !(o.model_scale >= 0.2 && o.model_scale <= 5.0))
