@@ -85,7 +85,7 @@ class Scenario:
     message names the parameter.
     """
 
-    def __init__(self, pushes=None, **options):
+    def __init__(self, *, pushes=None, **options):
         known = _core.scenario_option_defaults()
         for k in options:
             if k not in known:
