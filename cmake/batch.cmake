@@ -36,6 +36,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   file(GLOB BATCH_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/batch/*.test)
+  list(FILTER BATCH_ROSTESTS EXCLUDE REGEX "settings_agree\\.test$")  # a gtest of its own, below
   foreach(batch_rostest ${BATCH_ROSTESTS})
     add_rostest(${batch_rostest} DEPENDENCIES aerial_phri_batch aerial_phri_recorder_nodelets
                 aerial_phri_control_nodelets aerial_phri_sim_nodelets aerial_phri_estimation_nodelets
@@ -49,4 +50,13 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/batch/batch_cli_test.py
             $<TARGET_FILE:aerial_phri_batch>)
   set_tests_properties(batch_cli_refuses PROPERTIES TIMEOUT 300)
+endif()
+
+# The nodes and the batch runner agree on every setting (issue 20): a gtest beside haptic.launch that
+# reads each participant's settings from the parameter server and from the batch scenario.
+if(CATKIN_ENABLE_TESTING AND TARGET aerial_phri_ros)
+  add_rostest_gtest(settings_agree_test test/ros/batch/settings_agree.test test/ros/batch/settings_agree_test.cpp)
+  target_link_libraries(settings_agree_test aerial_phri_batch_lib aerial_phri_ros ${catkin_LIBRARIES})
+  add_dependencies(settings_agree_test aerial_phri_sim_nodelets aerial_phri_control_nodelets
+                   aerial_phri_interaction_nodelets)
 endif()

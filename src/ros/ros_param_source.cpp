@@ -3,6 +3,7 @@
 #include "aerial_phri/ros/ros_param_source.h"
 
 #include <XmlRpcValue.h>
+#include <yaml-cpp/yaml.h>
 
 namespace aerial_phri {
 
@@ -10,7 +11,39 @@ namespace {
 bool fetch(const ros::NodeHandle& nh, const std::string& key, XmlRpc::XmlRpcValue* v) {
   return nh.hasParam(key) && nh.getParam(key, *v);
 }
+YAML::Node toYaml(XmlRpc::XmlRpcValue& x, const ParamSource& src, const std::string& key) {
+  switch (x.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return YAML::Node(static_cast<bool>(x));
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return YAML::Node(static_cast<int>(x));
+    case XmlRpc::XmlRpcValue::TypeDouble:  // yaml-cpp writes max_digits10: read back to the bit
+      return YAML::Node(static_cast<double>(x));
+    case XmlRpc::XmlRpcValue::TypeString:
+      return YAML::Node(static_cast<std::string>(x));
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      YAML::Node n(YAML::NodeType::Sequence);
+      for (int i = 0; i < x.size(); ++i) n.push_back(toYaml(x[i], src, key + "[" + std::to_string(i) + "]"));
+      return n;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      YAML::Node n(YAML::NodeType::Map);
+      for (auto it = x.begin(); it != x.end(); ++it) n[it->first] = toYaml(it->second, src, key + "/" + it->first);
+      return n;
+    }
+    default:
+      src.fail(key, "has a type YAML files cannot hold (date or binary)");
+  }
+}
+
 }  // namespace
+
+bool RosParamSource::getTree(const std::string& key, YAML::Node* tree) const {
+  XmlRpc::XmlRpcValue x;
+  if (!fetch(nh_, key, &x)) return false;
+  *tree = toYaml(x, *this, key);
+  return true;
+}
 
 bool RosParamSource::get(const std::string& key, double* v) const {
   XmlRpc::XmlRpcValue x;

@@ -15,6 +15,10 @@
 #include <string>
 #include <vector>
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace aerial_phri {
 
 class ParamSource {
@@ -28,6 +32,9 @@ class ParamSource {
   virtual bool get(const std::string& key, bool* v) const = 0;
   virtual bool get(const std::string& key, std::string* v) const = 0;
   virtual bool get(const std::string& key, std::vector<double>* v) const = 0;
+  /// The whole value at `key` as YAML (maps, lists of maps: e.g. a virtual environment's walls),
+  /// the types as rosparam holds them; false if absent. Default: throws (a source without trees).
+  virtual bool getTree(const std::string& key, YAML::Node* tree) const;
   /// Where the keys live, for messages: a node's namespace ("/hex/controller") or a file list.
   virtual std::string where() const = 0;
 

@@ -33,6 +33,7 @@ class YamlParamSource : public ParamSource {
   bool get(const std::string& key, bool* v) const override;
   bool get(const std::string& key, std::string* v) const override;
   bool get(const std::string& key, std::vector<double>* v) const override;
+  bool getTree(const std::string& key, YAML::Node* tree) const override;
   std::string where() const override;
   /// Every key (sorted), for tests and diagnostics.
   std::vector<std::string> keys() const;

@@ -21,6 +21,8 @@ class RosParamSource : public ParamSource {
   bool get(const std::string& key, bool* v) const override;
   bool get(const std::string& key, std::string* v) const override;
   bool get(const std::string& key, std::vector<double>* v) const override;
+  /// XmlRpc (as rosparam load made it of the YAML file) -> YAML, doubles to the bit.
+  bool getTree(const std::string& key, YAML::Node* tree) const override;
   std::string where() const override { return nh_.getNamespace(); }
 
  private:

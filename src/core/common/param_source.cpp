@@ -2,6 +2,8 @@
 // function whichever host holds the keys.
 #include "aerial_phri/common/param_source.h"
 
+#include <yaml-cpp/yaml.h>
+
 namespace aerial_phri {
 
 namespace {
@@ -15,6 +17,7 @@ class PrefixedParamSource : public ParamSource {
   bool get(const std::string& key, bool* v) const override { return base_.get(k(key), v); }
   bool get(const std::string& key, std::string* v) const override { return base_.get(k(key), v); }
   bool get(const std::string& key, std::vector<double>* v) const override { return base_.get(k(key), v); }
+  bool getTree(const std::string& key, YAML::Node* tree) const override { return base_.getTree(k(key), tree); }
   // Messages name the full key: the prefix is part of what the user wrote.
   std::string where() const override { return base_.where() + " (" + prefix_ + "/)"; }
 
@@ -25,6 +28,10 @@ class PrefixedParamSource : public ParamSource {
 };
 
 }  // namespace
+
+bool ParamSource::getTree(const std::string& key, YAML::Node*) const {
+  throw std::runtime_error(where() + ": `" + key + "`: this parameter source cannot read a map or a list of maps");
+}
 
 std::unique_ptr<ParamSource> ParamSource::under(const std::string& prefix) const {
   return std::unique_ptr<ParamSource>(new PrefixedParamSource(*this, prefix));

@@ -125,6 +125,34 @@ bool YamlParamSource::get(const std::string& key, std::vector<double>* v) const 
   return true;
 }
 
+bool YamlParamSource::getTree(const std::string& key, YAML::Node* tree) const {
+  if (const Leaf* l = leaf(key)) {  // a scalar or a list (of maps, too: flatten keeps lists whole)
+    *tree = YAML::Clone(l->node);
+    return true;
+  }
+  // A map: rebuilt from the leaves below key/ (rosparam get returns the same dictionary).
+  const std::string below = key.empty() ? "" : key + "/";
+  YAML::Node root(YAML::NodeType::Map);
+  bool any = false;
+  for (auto it = leaves_.lower_bound(below); it != leaves_.end() && it->first.compare(0, below.size(), below) == 0; ++it) {
+    read_.insert(it->first);
+    any = true;
+    const std::string rest = it->first.substr(below.size());
+    YAML::Node n = root;
+    size_t from = 0;
+    for (size_t slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/', from)) {
+      const std::string part = rest.substr(from, slash - from);
+      if (!n[part]) n[part] = YAML::Node(YAML::NodeType::Map);
+      n.reset(n[part]);  // reset: descend (operator= would assign into the parent's child)
+      from = slash + 1;
+    }
+    n[rest.substr(from)] = YAML::Clone(it->second.node);
+  }
+  if (!any) return false;
+  *tree = root;
+  return true;
+}
+
 std::string YamlParamSource::where() const {
   if (files_.empty()) return "(no file)";
   std::string s = files_[0];

@@ -12,6 +12,8 @@
 
 #include <ode/ode.h>
 
+#include "aerial_phri/lockstep/trajectory_participant.h"
+#include "aerial_phri/lockstep/virtual_environment_participant.h"
 #include "aerial_phri/sim/ode_world.h"
 #include "aerial_phri/sim/rotor_command_queue.h"
 #include "lockstep_participants.h"
@@ -92,11 +94,13 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
 
   // --- the participants -----------------------------------------------------------------------------
   LockstepController controller(sc.model, sc.gains, sc.controller);
-  LockstepTrajectory trajectory(sc.timeline);
+  lockstep::TrajectoryParticipant trajectory(sc.timeline, sc.trajectory.time_jump_tolerance);
   std::unique_ptr<LockstepObserver> observer;
   if (sc.use_observer) observer.reset(new LockstepObserver(sc.model, sc.observer, sc.observer_stale_timeout));
   std::unique_ptr<LockstepAdmittance> admittance;
   if (o.admittance) admittance.reset(new LockstepAdmittance(sc.admittance, sc.admittance_settings));
+  std::unique_ptr<lockstep::VirtualEnvironmentParticipant> environment;
+  if (sc.use_virtual_environment) environment.reset(new lockstep::VirtualEnvironmentParticipant(sc.virtual_environment));
   if (o.start_hovering) controller.armAtStart();
   // The controller's mode as controller/state carries it (its start-up state, latched, before
   // any state; then each change, stamped with the state it stepped on last: see below).
@@ -114,7 +118,7 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   const int64_t n_states = std::llround(o.duration * 1e9 / static_cast<double>(sc.period_ns));
   read(world->state(0), &noise);  // waitForParticipants' buildState(): its draws are never published
   StateSample out;
-  std::vector<TimelineAction> actions;
+  lockstep::TrajectoryAnswer trajectory_answer;
   int64_t k = 0;
   for (;; ++k) {
     if (timing) t_a = Clock::now();
@@ -135,8 +139,10 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     out.command = controller.answer(t, x);
     out.armed = controller.armed();
     out.allocation_saturated = controller.allocationSaturated();
-    actions.clear();
-    out.nominal = trajectory.answer(t, out.odometry.p_W, &actions);
+    // trajectory_player.cpp onOdometry: the pose as read from the odometry, the sample sent.
+    if (!trajectory.answer(t, out.odometry.p_W, out.odometry.q_W_B, &trajectory_answer))
+      throw std::runtime_error("trajectory: state t = " + std::to_string(1e-9 * t) + " s not answered");
+    referenceRoundTrip(trajectory_answer.reference, &out.nominal);  // a timeline sample is always finite
     out.tared = false;
     if (observer) {
       if (!tare_requested && t >= std::llround(o.tare_at * 1e9)) {
@@ -155,9 +161,21 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
       out.estimate_B = observer->answer(t, m, &out.tared, &out.estimate_untared_B);
     }
     out.reference = admittance ? admittance->answer(t, x.p_W, x.R_W_B) : out.nominal;
+    if (environment) {  // virtual_environment_server.cpp onOdometry: the odometry as read
+      lockstep::HandleState hs;
+      hs.p_W = x.p_W;
+      hs.R_W_B = x.R_W_B;
+      hs.v_B = v_B;
+      hs.omega_B = x.omega_B;
+      lockstep::VirtualEnvironmentAnswer ve;
+      environment->answer(t, hs, &ve);
+      environment->events().take();  // the node logs them; a batch run does not
+      out.haptic_force_W = ve.force_W;
+      out.haptic_torque_W = ve.torque_W;
+    }
 
     // Deliver the answers stamped t_k (used from t_{k+1} on).
-    for (TimelineAction a : actions) {
+    for (TimelineAction a : trajectory_answer.actions) {
       if (a == TimelineAction::kTakeoff) controller.takeoff();
       if (a == TimelineAction::kLand) controller.land();
     }

@@ -10,7 +10,8 @@
  *  2. every participant answers t_k from that state and the others' outputs stamped t_{k-1}:
  *     controller (rotor command), trajectory (reference/nominal; its takeoff / land requests
  *     reach the controller after its answer, as the blocking service call does), observer
- *     (wrench/estimate, wrench/bias on a tare), admittance (reference);
+ *     (wrench/estimate, wrench/bias on a tare), admittance (reference), virtual environment
+ *     (haptic/wrench_desired, in a haptic scenario);
  *  3. the answers are delivered (stamped t_k) and the command queued to act at t_k + delay;
  *  4. physics steps to t_{k+1}, popping the command due at each step.
  * multirotor_sim builds the t_0 state once before its loop (waitForParticipants) and again in it:
@@ -44,6 +45,10 @@ struct StateSample {
   bool armed = false;
   bool allocation_saturated = false;    ///< the allocator clipped the demand of this answer
   bool tared = false;                   ///< the observer completed a tare with this answer
+  /// haptic/wrench_desired answering t_k (the virtual environment's wrench ON THE HAND, world; zero
+  /// without one). Nothing acts on it yet: the batch controller has no haptic mode.
+  Eigen::Vector3d haptic_force_W = Eigen::Vector3d::Zero();   ///< N
+  Eigen::Vector3d haptic_torque_W = Eigen::Vector3d::Zero();  ///< N m
 };
 
 /// Where a run's time goes (thread CPU time would need a syscall per period: steady clock, s).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -15,7 +16,6 @@
 #include "aerial_phri/model/static_wrench_solver.h"
 #include "aerial_phri/model/urdf_loader.h"
 #include "aerial_phri/model/wrench_envelope.h"
-#include "aerial_phri/trajectory/envelope_stretcher.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -139,6 +139,13 @@ sim::Push makePush(double t, double duration, const Eigen::Vector3d& force, cons
   p.duration_ns = static_cast<int64_t>(std::llround(duration * 1e9));  // multirotor_sim secondsToNs
   p.world_frame = world_frame;
   return p;
+}
+
+Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle) {
+  // launch/haptic.launch: <arg name="handle_point" default="$(eval {...}[vehicle])"/>
+  if (vehicle == "hexarotor_tilted") return Eigen::Vector3d(0.0, 0.0, -0.10);
+  if (vehicle == "crazyflie_x") return Eigen::Vector3d::Zero();
+  fail("haptic: no handle point default for `" + vehicle + "` (haptic.launch runs hexarotor_tilted, crazyflie_x)");
 }
 
 Scenario loadScenario(const ScenarioOptions& o) {
@@ -272,6 +279,19 @@ Scenario loadScenario(const ScenarioOptions& o) {
     a.checkOverridesRead();
   }
 
+  // --- trajectory: the <param>s flight.launch gives the player (urdf, envelope_share; the timeline
+  // below), read by the node's own reader (lockstep/trajectory_settings.h) -------------------------
+  {
+    YamlParamSource t;
+    t.set("urdf", urdf);
+    t.set("envelope_share", o.envelope_share);
+    try {
+      s.trajectory = lockstep::readTrajectorySettings(t);
+    } catch (const std::runtime_error& e) {
+      fail(std::string("trajectory: ") + e.what());
+    }
+  }
+
   // --- timeline and start -------------------------------------------------------------------------
   if (o.start_hovering) {
     s.initial_position_W = Eigen::Vector3d(0.0, 0.0, o.hover_height);
@@ -283,29 +303,36 @@ Scenario loadScenario(const ScenarioOptions& o) {
     s.timeline.start_from_odometry = false;
     s.timeline.start_position_W = s.initial_position_W;
   } else {
-    const std::string path =
-        o.timeline_file.empty() ? cfg + "timeline_push_interaction.yaml" : o.timeline_file;
+    s.trajectory.timeline = o.timeline_file.empty() ? cfg + "timeline_push_interaction.yaml" : o.timeline_file;
     try {
-      s.timeline = loadTimelineFile(path);
+      s.timeline = loadTimelineFile(s.trajectory.timeline);
     } catch (const TimelineError& e) {
-      fail(path + ": " + e.what());
+      fail(s.trajectory.timeline + ": " + e.what());
     }
   }
   const std::string err = s.timeline.validate();
   if (!err.empty()) fail("timeline: " + err);
-  if (o.envelope_fit) {  // TrajectoryPlayer::fitToEnvelope
-    EnvelopeStretchParams ep;
-    ep.share = o.envelope_share;
-    const std::string bad = ep.validate();
-    if (!bad.empty()) fail(bad);
-    const WrenchEnvelope envelope(s.vehicle);
-    if (envelope.fullyActuated()) {
-      try {
-        s.timeline = EnvelopeStretcher(envelope, ep).fit(s.timeline);
-      } catch (const TimelineError& e) {
-        fail(std::string("timeline: ") + e.what());
-      }
-    }
+  // The player fits the timeline to the envelope of the vehicle flight.launch gives it (~urdf: the
+  // URDF, unscaled), with the same function as the node (lockstep::fitTimelineToEnvelope).
+  lockstep::ParticipantEvents fit_events;  // the node logs them; a batch run does not
+  try {
+    s.timeline = lockstep::fitTimelineToEnvelope(s.timeline, o.envelope_fit ? &s.vehicle : nullptr,
+                                                 s.trajectory.envelope, &fit_events);
+  } catch (const TimelineError& e) {
+    fail(std::string("timeline: ") + e.what());
+  }
+
+  // --- virtual environment: haptic.launch's <rosparam load environment_file> + handle_point ------
+  s.use_virtual_environment = !o.haptic_environment.empty();
+  if (s.use_virtual_environment) {
+    YamlParamSource v;
+    v.load(cfg + o.vehicle + "_haptic_" + o.haptic_environment + ".yaml");
+    const Eigen::Vector3d hp = o.handle_point_B.allFinite() ? o.handle_point_B : hapticHandlePointDefault(o.vehicle);
+    std::ostringstream list;  // as <rosparam>handle_point: [x, y, z]</rosparam>, every digit kept
+    list.precision(17);
+    list << "[" << hp.x() << ", " << hp.y() << ", " << hp.z() << "]";
+    v.set("handle_point", list.str());
+    s.virtual_environment = lockstep::readVirtualEnvironmentSettings(v);  // names the file and key
   }
 
   // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------

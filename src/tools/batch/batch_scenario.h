@@ -12,6 +12,7 @@
  * control, 1 kHz physics, command delay one period, command timeout 0.2 s, the default ground.
  * Errors throw std::runtime_error naming the file and key.
  */
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -22,6 +23,8 @@
 #include "aerial_phri/control/controller_gains.h"
 #include "aerial_phri/estimation/wrench_observer_params.h"
 #include "aerial_phri/interaction/admittance_params.h"
+#include "aerial_phri/lockstep/trajectory_settings.h"
+#include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
 #include "aerial_phri/sim/collision_shape.h"
 #include "aerial_phri/sim/push_schedule.h"
@@ -62,6 +65,13 @@ struct ScenarioOptions {
   /// e.g. "admittance/stiffness") -> a YAML value as text ("[30, 30, 30, 1, 1, 1]", "0.8").
   /// A key the node does not read is refused, naming it.
   std::map<std::string, std::string> overrides;
+  /// The haptic scenario's virtual environment (launch/haptic.launch `environment`): empty = none,
+  /// else config/<vehicle>_haptic_<name>.yaml ("wall", "spring") answered by the core
+  /// VirtualEnvironmentParticipant each state (StateSample::haptic_*). Only the environment's side:
+  /// the batch controller has no haptic mode yet, so nothing acts on its answer.
+  std::string haptic_environment;
+  /// m, body, from the CoM (haptic.launch handle_point); NaN: haptic.launch's default for the vehicle.
+  Eigen::Vector3d handle_point_B = Eigen::Vector3d::Constant(std::nan(""));
 };
 
 struct Scenario {
@@ -82,13 +92,22 @@ struct Scenario {
   VehicleParams model;                   ///< the controller's and observer's (scaled)
   GainMap gains;
   ControllerSettings controller;
-  Timeline timeline;
+  /// The trajectory player's settings as flight.launch sets them (lockstep::readTrajectorySettings).
+  lockstep::TrajectorySettings trajectory;
+  Timeline timeline;                     ///< as the player plays it: loaded (or the hold), fitted to the envelope
   bool use_observer = true;
   WrenchObserverParams observer;
   double observer_stale_timeout = 0.05;
   AdmittanceParams admittance;
   AdmittanceSettings admittance_settings;
+  bool use_virtual_environment = false;  ///< options.haptic_environment not empty
+  /// The virtual_environment node's settings as haptic.launch gives them (its YAML + handle_point).
+  lockstep::VirtualEnvironmentSettings virtual_environment;
 };
+
+/// haptic.launch's handle_point default for `vehicle` (m, body): (0, 0, -0.10) for the tilted
+/// hexarotor, 0 for the Crazyflie; throws for a vehicle haptic.launch does not run.
+Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle);
 
 /// Reads and validates everything; throws std::runtime_error naming the file and key.
 Scenario loadScenario(const ScenarioOptions& options);

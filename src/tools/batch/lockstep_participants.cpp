@@ -231,22 +231,6 @@ const Eigen::VectorXd& LockstepController::answer(int64_t stamp, const ControlSt
   return answer_;
 }
 
-// --- trajectory: trajectory_player.cpp onOdometry ----------------------------------------------
-TrajectoryPoint LockstepTrajectory::answer(int64_t stamp, const Eigen::Vector3d& p_W,
-                                           std::vector<TimelineAction>* actions) {
-  if (!generator_) {
-    if (timeline_.start_from_odometry) timeline_.start_position_W = p_W;
-    generator_.reset(new TrajectoryGenerator(timeline_));
-    t0_ = stamp;
-  }
-  const double t = durationSec(stamp - t0_);
-  for (TimelineAction a : generator_->actionsBetween(last_t_, t)) actions->push_back(a);
-  last_t_ = t;
-  TrajectoryPoint out;
-  referenceRoundTrip(generator_->sample(t), &out);  // a timeline sample is always finite
-  return out;
-}
-
 // --- observer: wrench_observer.cpp resolve ------------------------------------------------------
 LockstepObserver::LockstepObserver(const VehicleParams& model, const WrenchObserverParams& params,
                                    double stale_timeout)

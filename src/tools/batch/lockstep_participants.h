@@ -1,12 +1,13 @@
 #pragma once
 /**
  * @file lockstep_participants.h
- * @brief The four lockstep participants of flight.launch (controller, trajectory player, wrench
- *        observer, admittance) as the batch runner runs them: the same core classes, fed in the
+ * @brief Three lockstep participants of flight.launch (controller, wrench observer, admittance)
+ *        as the batch runner runs them (the trajectory player is the core
+ *        lockstep::TrajectoryParticipant, which the node hosts too): the same core classes, fed in the
  *        same order with the same numbers as the ROS nodes feed them, without ROS.
  *
  * Each mirrors the lockstep path of its node (src/nodes/controller/multirotor_controller.cpp,
- * trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
+ * wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
  * computed from the state t_k and the other participants' outputs stamped t_{k-1}; the runner
  * delivers each output after every participant answered t_k, which is what the nodes' "newest
  * stamped before t_k" and pending_ logic amount to when every answer arrives. What the nodes do
@@ -36,7 +37,7 @@
 #include "aerial_phri/estimation/wrench_observer.h"
 #include "aerial_phri/interaction/admittance.h"
 #include "aerial_phri/interaction/admittance_engagement.h"
-#include "aerial_phri/trajectory/trajectory_generator.h"
+#include "aerial_phri/trajectory/trajectory_point.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -125,21 +126,6 @@ class LockstepController {
   Eigen::Vector3d descent_origin_W_ = Eigen::Vector3d::Zero();
   double descent_yaw_ = 0.0;
   bool saturated_ = false;
-};
-
-/// TrajectoryPlayer::onOdometry: the timeline sample for t_k - t_0 and the timeline's actions.
-class LockstepTrajectory {
- public:
-  explicit LockstepTrajectory(const Timeline& timeline) : timeline_(timeline) {}
-  /// The reference answering state stamp_ns (position p_W from its odometry), as the reader gets
-  /// it (message round trip); *actions: the takeoff / land requests made before that answer.
-  TrajectoryPoint answer(int64_t stamp_ns, const Eigen::Vector3d& p_W, std::vector<TimelineAction>* actions);
-
- private:
-  Timeline timeline_;
-  std::unique_ptr<TrajectoryGenerator> generator_;
-  int64_t t0_ = 0;
-  double last_t_ = -1.0;
 };
 
 /// WrenchObserverNode::resolve on the lockstep path: odometry and motor_speed/measured of t_k.

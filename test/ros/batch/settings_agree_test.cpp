@@ -1,0 +1,155 @@
+// The nodes and the batch runner read the same settings (settings_agree.test): per participant,
+// the struct a node builds from the parameters a launch file set (RosParamSource) against the one
+// the batch runner's loadScenario builds for the same scenario (YamlParamSource over the same YAML
+// files, the launch defaults as ScenarioOptions holds them), field by field.
+//
+// Adding a participant's settings is one line: a TEST with expectAgree(<node's namespace>, <its
+// reader>, <the batch scenario's struct>, AGREE_FIELDS(s.<field>, s.<field>, ...)); fields of any
+// type fmt() prints (numbers to the bit, bools, strings, Eigen vectors and matrices, lists).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ros/ros.h>
+
+#include "aerial_phri/lockstep/trajectory_settings.h"
+#include "aerial_phri/lockstep/virtual_environment_settings.h"
+#include "aerial_phri/ros/ros_param_source.h"
+#include "batch_scenario.h"
+
+namespace aerial_phri {
+namespace {
+
+using Fields = std::vector<std::pair<std::string, std::string>>;
+
+// Every value as text that differs if the value differs (doubles with 17 digits).
+std::string fmt(double v) {
+  char b[40];
+  std::snprintf(b, sizeof(b), "%.17g", v);
+  return b;
+}
+std::string fmt(int v) { return std::to_string(v); }
+std::string fmt(bool v) { return v ? "true" : "false"; }
+std::string fmt(const std::string& v) { return "'" + v + "'"; }
+template <class Derived>
+std::string fmt(const Eigen::DenseBase<Derived>& m) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < m.size(); ++i) s += (i ? ", " : "") + fmt(static_cast<double>(m.derived().data()[i]));
+  return s + "]";
+}
+std::string fmt(const Eigen::Quaterniond& q) { return fmt(q.coeffs()); }
+template <class T>
+std::string fmt(const std::vector<T>& v);
+
+// A wall of the virtual environment (a list element of VirtualEnvironmentParams).
+std::string fmt(const VirtualWallParams& w) {
+  return "{" + fmt(w.point_W) + ", " + fmt(w.normal_W) + ", " + fmt(w.stiffness) + ", " + fmt(w.damping) + "}";
+}
+template <class T>
+std::string fmt(const std::vector<T>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt(v[i]);
+  return s + "]";
+}
+
+// "s.a, s.b.c" + the values -> {("s.a", fmt(a)), ("s.b.c", fmt(c))}.
+inline void addFields(Fields*, std::vector<std::string>::const_iterator) {}
+template <class T, class... Rest>
+void addFields(Fields* f, std::vector<std::string>::const_iterator name, const T& v, const Rest&... rest) {
+  f->emplace_back(*name, fmt(v));
+  addFields(f, name + 1, rest...);
+}
+inline std::vector<std::string> splitNames(const char* names) {
+  std::vector<std::string> out;
+  std::stringstream ss(names);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item.erase(0, item.find_first_not_of(' '));
+    out.push_back(item);
+  }
+  return out;
+}
+#define AGREE_FIELDS(...)                                  \
+  [](const auto& s) {                                      \
+    Fields f;                                              \
+    const std::vector<std::string> n = splitNames(#__VA_ARGS__); \
+    addFields(&f, n.cbegin(), __VA_ARGS__);                \
+    return f;                                              \
+  }
+
+/// The node's settings (its reader over the parameters at `ns`) vs the batch scenario's, field by field.
+template <class Settings, class Reader, class List>
+void expectAgree(const std::string& ns, Reader read, const Settings& batch, List fields) {
+  ros::NodeHandle nh(ns);
+  ASSERT_TRUE(ros::master::check());
+  // The launch sets the parameters before it starts the nodes: they are there.
+  const Settings node = read(RosParamSource(nh));
+  const Fields a = fields(node), b = fields(batch);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].second, b[i].second) << ns << ": `" << a[i].first << "`: the node reads " << a[i].second
+                                        << ", the batch runner " << b[i].second;
+    std::printf("%s %-36s node %s  batch %s\n", a[i].second == b[i].second ? "same" : "DIFF", a[i].first.c_str(),
+                a[i].second.c_str(), b[i].second.c_str());
+  }
+}
+
+std::string param(const char* key) {
+  std::string v;
+  ros::NodeHandle("~").getParam(key, v);
+  return v;
+}
+
+// haptic.launch's scenario (settings_agree.test) as the batch runner builds it.
+const batch::Scenario& hapticScenario() {
+  static const batch::Scenario s = [] {
+    batch::ScenarioOptions o;
+    o.pkg_dir = param("pkg_dir");
+    o.vehicle = "hexarotor_tilted";
+    o.law = "feedback_linearization";  // haptic.launch's law for the hexarotor
+    o.timeline_file = o.pkg_dir + "/config/timeline_haptic.yaml";
+    o.pushes_file = "none";
+    o.observer = "none";
+    o.admittance = false;
+    o.disturbance_feedback = false;
+    o.model_scale = 1.0;
+    o.haptic_environment = "wall";
+    return batch::loadScenario(o);
+  }();
+  return s;
+}
+
+TEST(SettingsAgree, TrajectoryPlayer) {
+  // state_source is not compared: the node is told the manager's name, a batch run has no publishers.
+  expectAgree("/" + param("ns") + "/trajectory", lockstep::readTrajectorySettings, hapticScenario().trajectory,
+              AGREE_FIELDS(s.timeline, s.frame_id, s.urdf, s.envelope.share, s.envelope.stretch,
+                           s.envelope.max_stretch, s.envelope.samples_per_segment, s.future_stamp_tolerance,
+                           s.clock_wait, s.future_clock_wait, s.max_state_step, s.time_jump_tolerance));
+}
+
+TEST(SettingsAgree, VirtualEnvironment) {
+  expectAgree("/" + param("ns") + "/virtual_environment", lockstep::readVirtualEnvironmentSettings,
+              hapticScenario().virtual_environment,
+              AGREE_FIELDS(s.handle_point_B, s.world_frame, s.warn_throttle_period, s.environment.walls,
+                           s.environment.spring_enabled, s.environment.spring.anchor_position_W,
+                           s.environment.spring.anchor_orientation_W, s.environment.spring.stiffness,
+                           s.environment.spring.damping, s.environment.spring.rotational_stiffness,
+                           s.environment.spring.rotational_damping, s.environment.viscous_damping,
+                           s.environment.viscous_rotational_damping, s.environment.max_force,
+                           s.environment.max_torque));
+}
+
+}  // namespace
+}  // namespace aerial_phri
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "settings_agree_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
