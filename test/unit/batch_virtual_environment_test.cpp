@@ -75,6 +75,35 @@ TEST(BatchVirtualEnvironment, RefusesAnUnknownEnvironmentNamingTheFile) {
   }
 }
 
+// The player's and the environment's settings take --set overrides as the other nodes' do; a key
+// they do not read is refused by name.
+TEST(BatchOverrides, TrajectoryAndVirtualEnvironmentSettings) {
+  ScenarioOptions o;
+  o.pkg_dir = AERIAL_PHRI_SOURCE_DIR;
+  o.pushes_file = "none";
+  o.haptic_environment = "wall";
+  o.overrides["trajectory/envelope_share"] = "0.6";
+  o.overrides["virtual_environment/virtual_environment/max_force"] = "4.5";
+  const Scenario s = loadScenario(o);
+  EXPECT_EQ(s.trajectory.envelope.share, 0.6);
+  EXPECT_EQ(s.virtual_environment.environment.max_force, 4.5);
+  auto refusal = [&](const std::string& key) {
+    ScenarioOptions b = o;
+    b.overrides[key] = "1";
+    try {
+      loadScenario(b);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("trajectory/envelope_shar").find("`trajectory/envelope_shar`"), std::string::npos);
+  EXPECT_NE(refusal("virtual_environment/max_forse").find("`virtual_environment/max_forse`"), std::string::npos);
+  ScenarioOptions none = o;
+  none.haptic_environment.clear();
+  EXPECT_THROW(loadScenario(none), std::runtime_error);  // a virtual_environment override without one
+}
+
 }  // namespace
 }  // namespace batch
 }  // namespace aerial_phri

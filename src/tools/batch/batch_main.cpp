@@ -46,7 +46,11 @@ const char* kUsage =
     "  --envelope-fit BOOL    fit the timeline to the rotor envelope as the trajectory player does\n"
     "                         (flight.launch gives it the URDF): true; --envelope-share X (0.8)\n"
     "  --set NODE/KEY=VALUE   a setting over the node's YAML (node: controller, observer,\n"
-    "                         admittance), e.g. --set admittance/stiffness=[20,20,20,1,1,1]\n"
+    "                         admittance, trajectory, virtual_environment), e.g.\n"
+    "                         --set admittance/stiffness=[20,20,20,1,1,1]\n"
+    "  --haptic-environment NAME  the virtual environment of haptic.launch (wall | spring:\n"
+    "                         config/<vehicle>_haptic_NAME.yaml) answers each state; nothing acts\n"
+    "                         on it yet (the batch controller has no haptic mode); none by default\n"
     "sweep options (each run samples uniformly in MIN:MAX from its own seed, so results do not\n"
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
@@ -239,6 +243,7 @@ int main(int argc, char** argv) {
       else if (key == "--tare-at") so.tare_at = parseDouble(v, key);
       else if (key == "--envelope-fit") so.envelope_fit = parseBool(v, key);
       else if (key == "--envelope-share") so.envelope_share = parseDouble(v, key);
+      else if (key == "--haptic-environment") so.haptic_environment = v;
       else if (key == "--trace" && !is_sweep) trace_path = v;
       else if (key == "--set") {  // node/key=value, as a launch file's <param> over the YAML
         const size_t eq = v.find('=');

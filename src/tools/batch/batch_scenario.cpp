@@ -104,7 +104,7 @@ struct Leaves {
   }
 };
 
-const char* const kOverrideNodes[] = {"controller", "observer", "admittance"};
+const char* const kOverrideNodes[] = {"controller", "observer", "admittance", "trajectory", "virtual_environment"};
 
 Leaves leaves(const std::string& path, const std::string& node, const ScenarioOptions& o) {
   Leaves l;
@@ -175,8 +175,10 @@ Scenario loadScenario(const ScenarioOptions& o) {
     bool known = false;
     for (const char* n : kOverrideNodes) known = known || node == n;
     if (!known || kv.first.size() <= node.size() + 1)
-      fail("override `" + kv.first + "`: must be <node>/<key> with node controller, observer or admittance");
-    if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance))
+      fail("override `" + kv.first + "`: must be <node>/<key> with node controller, observer, admittance, trajectory "
+           "or virtual_environment");
+    if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance) ||
+        (node == "virtual_environment" && o.haptic_environment.empty()))
       fail("override `" + kv.first + "`: the scenario runs no " + node);
   }
   const Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml", "controller", o);
@@ -285,11 +287,18 @@ Scenario loadScenario(const ScenarioOptions& o) {
     YamlParamSource t;
     t.set("urdf", urdf);
     t.set("envelope_share", o.envelope_share);
+    for (const auto& kv : o.overrides)  // "trajectory/<key>", over the launch's <param>s
+      if (kv.first.compare(0, 11, "trajectory/") == 0) t.set(kv.first.substr(11), kv.second);
     try {
       s.trajectory = lockstep::readTrajectorySettings(t);
-    } catch (const std::runtime_error& e) {
-      fail(std::string("trajectory: ") + e.what());
+    } catch (const std::runtime_error& e) {  // the keys are the launch's <param>s: no file to name
+      std::string what = e.what();
+      const std::string no_file = t.where() + ": ";
+      if (what.compare(0, no_file.size(), no_file) == 0) what = what.substr(no_file.size());
+      fail("trajectory: " + what);
     }
+    for (const std::string& k : t.unreadOverrides())
+      fail("override `trajectory/" + k + "`: the trajectory player has no setting `" + k + "`");
   }
 
   // --- timeline and start -------------------------------------------------------------------------
@@ -325,14 +334,19 @@ Scenario loadScenario(const ScenarioOptions& o) {
   // --- virtual environment: haptic.launch's <rosparam load environment_file> + handle_point ------
   s.use_virtual_environment = !o.haptic_environment.empty();
   if (s.use_virtual_environment) {
+    const std::string file = cfg + o.vehicle + "_haptic_" + o.haptic_environment + ".yaml";
     YamlParamSource v;
-    v.load(cfg + o.vehicle + "_haptic_" + o.haptic_environment + ".yaml");
+    v.load(file);
     const Eigen::Vector3d hp = o.handle_point_B.allFinite() ? o.handle_point_B : hapticHandlePointDefault(o.vehicle);
     std::ostringstream list;  // as <rosparam>handle_point: [x, y, z]</rosparam>, every digit kept
     list.precision(17);
     list << "[" << hp.x() << ", " << hp.y() << ", " << hp.z() << "]";
     v.set("handle_point", list.str());
+    for (const auto& kv : o.overrides)  // "virtual_environment/<key>" over the file
+      if (kv.first.compare(0, 20, "virtual_environment/") == 0) v.set(kv.first.substr(20), kv.second);
     s.virtual_environment = lockstep::readVirtualEnvironmentSettings(v);  // names the file and key
+    for (const std::string& k : v.unreadOverrides())
+      if (k != "handle_point") fail("override `virtual_environment/" + k + "`: " + file + " has no setting `" + k + "`");
   }
 
   // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------

@@ -61,7 +61,8 @@ struct ScenarioOptions {
   bool envelope_fit = true;
   double envelope_share = 0.8;
   /// Settings set over the nodes' YAML files, as a launch file's <param> or a sweep's sampled
-  /// gain would: "<node>/<key>" (node: controller, observer, admittance; key as in its YAML file,
+  /// gain would: "<node>/<key>" (node: controller, observer, admittance, trajectory (the player's
+  /// <param>s: envelope_share, envelope_stretch, ...), virtual_environment; key as in its YAML file,
   /// e.g. "admittance/stiffness") -> a YAML value as text ("[30, 30, 30, 1, 1, 1]", "0.8").
   /// A key the node does not read is refused, naming it.
   std::map<std::string, std::string> overrides;
