@@ -1,7 +1,7 @@
 // The batch runner's virtual environment (ScenarioOptions::haptic_environment): the core
 // VirtualEnvironmentParticipant answers every state of a run from its odometry, as the
 // virtual_environment node does in haptic.launch (only the environment's side: the batch
-// controller has no haptic mode, so nothing acts on the answer yet).
+// world has no hand coupling, so the controller is left out of this test).
 #include <cmath>
 #include <cstdio>
 #include <string>

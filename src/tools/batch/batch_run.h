@@ -46,7 +46,7 @@ struct StateSample {
   bool allocation_saturated = false;    ///< the allocator clipped the demand of this answer
   bool tared = false;                   ///< the observer completed a tare with this answer
   /// haptic/wrench_desired answering t_k (the virtual environment's wrench ON THE HAND, world; zero
-  /// without one). Nothing acts on it yet: the batch controller has no haptic mode.
+  /// without one); the controller takes it only in its haptic mode (there is no hand coupling yet).
   Eigen::Vector3d haptic_force_W = Eigen::Vector3d::Zero();   ///< N
   Eigen::Vector3d haptic_torque_W = Eigen::Vector3d::Zero();  ///< N m
 };

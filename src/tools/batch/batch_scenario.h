@@ -23,6 +23,7 @@
 #include "aerial_phri/control/controller_gains.h"
 #include "aerial_phri/estimation/wrench_observer_params.h"
 #include "aerial_phri/interaction/admittance_params.h"
+#include "aerial_phri/lockstep/controller_settings.h"
 #include "aerial_phri/lockstep/trajectory_settings.h"
 #include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
@@ -68,8 +69,8 @@ struct ScenarioOptions {
   std::map<std::string, std::string> overrides;
   /// The haptic scenario's virtual environment (launch/haptic.launch `environment`): empty = none,
   /// else config/<vehicle>_haptic_<name>.yaml ("wall", "spring") answered by the core
-  /// VirtualEnvironmentParticipant each state (StateSample::haptic_*). Only the environment's side:
-  /// the batch controller has no haptic mode yet, so nothing acts on its answer.
+  /// VirtualEnvironmentParticipant each state (StateSample::haptic_*), fed to the controller when its
+  /// haptic mode is on (--set controller/haptic=true); the batch world has no hand coupling yet.
   std::string haptic_environment;
   /// m, body, from the CoM (haptic.launch handle_point); NaN: haptic.launch's default for the vehicle.
   Eigen::Vector3d handle_point_B = Eigen::Vector3d::Constant(std::nan(""));
@@ -92,7 +93,7 @@ struct Scenario {
   // Participants.
   VehicleParams model;                   ///< the controller's and observer's (scaled)
   GainMap gains;
-  ControllerSettings controller;
+  lockstep::ControllerSettings controller;  ///< readControllerSettings of the controller's YAML (as the node)
   /// The trajectory player's settings as flight.launch sets them (lockstep::readTrajectorySettings).
   lockstep::TrajectorySettings trajectory;
   Timeline timeline;                     ///< as the player plays it: loaded (or the hold), fitted to the envelope
