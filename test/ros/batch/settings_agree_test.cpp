@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <ros/ros.h>
 
+#include "aerial_phri/lockstep/controller_settings.h"
 #include "aerial_phri/lockstep/trajectory_settings.h"
 #include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/ros/ros_param_source.h"
@@ -142,6 +143,19 @@ TEST(SettingsAgree, VirtualEnvironment) {
                            s.environment.spring.rotational_damping, s.environment.viscous_damping,
                            s.environment.viscous_rotational_damping, s.environment.max_force,
                            s.environment.max_torque));
+}
+
+// The controller's behaviour settings (its haptic mode aside: haptic.launch turns it on with
+// controller_params the batch scenario has no option for yet).
+TEST(SettingsAgree, Controller) {
+  expectAgree("/" + param("ns") + "/controller", lockstep::readControllerSettings, hapticScenario().controller,
+              AGREE_FIELDS(s.law, s.model_mass_scale, s.model_inertia_scale, s.stale_odometry_timeout, s.imu_timeout,
+                           s.reference_timeout, s.blind_thrust_fraction, s.blind_duration, s.descent_speed,
+                           s.touchdown_lag, s.nominal_fallback, s.time_jump_tolerance, s.disturbance_feedback,
+                           s.estimate_timeout, s.estimate_max_force, s.estimate_max_torque, s.limits.max_speed,
+                           s.limits.max_acceleration, s.limits.max_tilt, s.limits.workspace_min_W,
+                           s.limits.workspace_max_W, s.geofence.enabled, s.geofence.margin, s.geofence.dwell,
+                           s.loss_of_control.enabled, s.loss_of_control.max_tilt));
 }
 
 }  // namespace
