@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -15,7 +16,6 @@
 #include "aerial_phri/model/static_wrench_solver.h"
 #include "aerial_phri/model/urdf_loader.h"
 #include "aerial_phri/model/wrench_envelope.h"
-#include "aerial_phri/trajectory/envelope_stretcher.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -104,7 +104,7 @@ struct Leaves {
   }
 };
 
-const char* const kOverrideNodes[] = {"controller", "observer", "admittance"};
+const char* const kOverrideNodes[] = {"controller", "observer", "admittance", "trajectory", "virtual_environment"};
 
 Leaves leaves(const std::string& path, const std::string& node, const ScenarioOptions& o) {
   Leaves l;
@@ -141,6 +141,13 @@ sim::Push makePush(double t, double duration, const Eigen::Vector3d& force, cons
   return p;
 }
 
+Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle) {
+  // launch/haptic.launch: <arg name="handle_point" default="$(eval {...}[vehicle])"/>
+  if (vehicle == "hexarotor_tilted") return Eigen::Vector3d(0.0, 0.0, -0.10);
+  if (vehicle == "crazyflie_x") return Eigen::Vector3d::Zero();
+  fail("haptic: no handle point default for `" + vehicle + "` (haptic.launch runs hexarotor_tilted, crazyflie_x)");
+}
+
 Scenario loadScenario(const ScenarioOptions& o) {
   Scenario s;
   s.options = o;
@@ -168,8 +175,10 @@ Scenario loadScenario(const ScenarioOptions& o) {
     bool known = false;
     for (const char* n : kOverrideNodes) known = known || node == n;
     if (!known || kv.first.size() <= node.size() + 1)
-      fail("override `" + kv.first + "`: must be <node>/<key> with node controller, observer or admittance");
-    if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance))
+      fail("override `" + kv.first + "`: must be <node>/<key> with node controller, observer, admittance, trajectory "
+           "or virtual_environment");
+    if ((node == "observer" && o.observer == "none") || (node == "admittance" && !o.admittance) ||
+        (node == "virtual_environment" && o.haptic_environment.empty()))
       fail("override `" + kv.first + "`: the scenario runs no " + node);
   }
   Leaves c = leaves(cfg + o.vehicle + "_" + o.law + ".yaml", "controller", o);
@@ -235,6 +244,26 @@ Scenario loadScenario(const ScenarioOptions& o) {
     a.checkOverridesRead();
   }
 
+  // --- trajectory: the <param>s flight.launch gives the player (urdf, envelope_share; the timeline
+  // below), read by the node's own reader (lockstep/trajectory_settings.h) -------------------------
+  {
+    YamlParamSource t;
+    t.set("urdf", urdf);
+    t.set("envelope_share", o.envelope_share);
+    for (const auto& kv : o.overrides)  // "trajectory/<key>", over the launch's <param>s
+      if (kv.first.compare(0, 11, "trajectory/") == 0) t.set(kv.first.substr(11), kv.second);
+    try {
+      s.trajectory = lockstep::readTrajectorySettings(t);
+    } catch (const std::runtime_error& e) {  // the keys are the launch's <param>s: no file to name
+      std::string what = e.what();
+      const std::string no_file = t.where() + ": ";
+      if (what.compare(0, no_file.size(), no_file) == 0) what = what.substr(no_file.size());
+      fail("trajectory: " + what);
+    }
+    for (const std::string& k : t.unreadOverrides())
+      fail("override `trajectory/" + k + "`: the trajectory player has no setting `" + k + "`");
+  }
+
   // --- timeline and start -------------------------------------------------------------------------
   if (o.start_hovering) {
     s.initial_position_W = Eigen::Vector3d(0.0, 0.0, o.hover_height);
@@ -246,29 +275,41 @@ Scenario loadScenario(const ScenarioOptions& o) {
     s.timeline.start_from_odometry = false;
     s.timeline.start_position_W = s.initial_position_W;
   } else {
-    const std::string path =
-        o.timeline_file.empty() ? cfg + "timeline_push_interaction.yaml" : o.timeline_file;
+    s.trajectory.timeline = o.timeline_file.empty() ? cfg + "timeline_push_interaction.yaml" : o.timeline_file;
     try {
-      s.timeline = loadTimelineFile(path);
+      s.timeline = loadTimelineFile(s.trajectory.timeline);
     } catch (const TimelineError& e) {
-      fail(path + ": " + e.what());
+      fail(s.trajectory.timeline + ": " + e.what());
     }
   }
   const std::string err = s.timeline.validate();
   if (!err.empty()) fail("timeline: " + err);
-  if (o.envelope_fit) {  // TrajectoryPlayer::fitToEnvelope
-    EnvelopeStretchParams ep;
-    ep.share = o.envelope_share;
-    const std::string bad = ep.validate();
-    if (!bad.empty()) fail(bad);
-    const WrenchEnvelope envelope(s.vehicle);
-    if (envelope.fullyActuated()) {
-      try {
-        s.timeline = EnvelopeStretcher(envelope, ep).fit(s.timeline);
-      } catch (const TimelineError& e) {
-        fail(std::string("timeline: ") + e.what());
-      }
-    }
+  // The player fits the timeline to the envelope of the vehicle flight.launch gives it (~urdf: the
+  // URDF, unscaled), with the same function as the node (lockstep::fitTimelineToEnvelope).
+  lockstep::ParticipantEvents fit_events;  // the node logs them; a batch run does not
+  try {
+    s.timeline = lockstep::fitTimelineToEnvelope(s.timeline, o.envelope_fit ? &s.vehicle : nullptr,
+                                                 s.trajectory.envelope, &fit_events);
+  } catch (const TimelineError& e) {
+    fail(std::string("timeline: ") + e.what());
+  }
+
+  // --- virtual environment: haptic.launch's <rosparam load environment_file> + handle_point ------
+  s.use_virtual_environment = !o.haptic_environment.empty();
+  if (s.use_virtual_environment) {
+    const std::string file = cfg + o.vehicle + "_haptic_" + o.haptic_environment + ".yaml";
+    YamlParamSource v;
+    v.load(file);
+    const Eigen::Vector3d hp = o.handle_point_B.allFinite() ? o.handle_point_B : hapticHandlePointDefault(o.vehicle);
+    std::ostringstream list;  // as <rosparam>handle_point: [x, y, z]</rosparam>, every digit kept
+    list.precision(17);
+    list << "[" << hp.x() << ", " << hp.y() << ", " << hp.z() << "]";
+    v.set("handle_point", list.str());
+    for (const auto& kv : o.overrides)  // "virtual_environment/<key>" over the file
+      if (kv.first.compare(0, 20, "virtual_environment/") == 0) v.set(kv.first.substr(20), kv.second);
+    s.virtual_environment = lockstep::readVirtualEnvironmentSettings(v);  // names the file and key
+    for (const std::string& k : v.unreadOverrides())
+      if (k != "handle_point") fail("override `virtual_environment/" + k + "`: " + file + " has no setting `" + k + "`");
   }
 
   // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------

@@ -12,6 +12,7 @@
  * control, 1 kHz physics, command delay one period, command timeout 0.2 s, the default ground.
  * Errors throw std::runtime_error naming the file and key.
  */
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -23,6 +24,8 @@
 #include "aerial_phri/estimation/wrench_observer_params.h"
 #include "aerial_phri/interaction/admittance_params.h"
 #include "aerial_phri/lockstep/controller_settings.h"
+#include "aerial_phri/lockstep/trajectory_settings.h"
+#include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
 #include "aerial_phri/sim/collision_shape.h"
 #include "aerial_phri/sim/push_schedule.h"
@@ -59,10 +62,18 @@ struct ScenarioOptions {
   bool envelope_fit = true;
   double envelope_share = 0.8;
   /// Settings set over the nodes' YAML files, as a launch file's <param> or a sweep's sampled
-  /// gain would: "<node>/<key>" (node: controller, observer, admittance; key as in its YAML file,
+  /// gain would: "<node>/<key>" (node: controller, observer, admittance, trajectory (the player's
+  /// <param>s: envelope_share, envelope_stretch, ...), virtual_environment; key as in its YAML file,
   /// e.g. "admittance/stiffness") -> a YAML value as text ("[30, 30, 30, 1, 1, 1]", "0.8").
   /// A key the node does not read is refused, naming it.
   std::map<std::string, std::string> overrides;
+  /// The haptic scenario's virtual environment (launch/haptic.launch `environment`): empty = none,
+  /// else config/<vehicle>_haptic_<name>.yaml ("wall", "spring") answered by the core
+  /// VirtualEnvironmentParticipant each state (StateSample::haptic_*), fed to the controller when its
+  /// haptic mode is on (--set controller/haptic=true); the batch world has no hand coupling yet.
+  std::string haptic_environment;
+  /// m, body, from the CoM (haptic.launch handle_point); NaN: haptic.launch's default for the vehicle.
+  Eigen::Vector3d handle_point_B = Eigen::Vector3d::Constant(std::nan(""));
 };
 
 struct Scenario {
@@ -83,13 +94,22 @@ struct Scenario {
   VehicleParams model;                   ///< the controller's and observer's (scaled)
   GainMap gains;
   lockstep::ControllerSettings controller;  ///< readControllerSettings of the controller's YAML (as the node)
-  Timeline timeline;
+  /// The trajectory player's settings as flight.launch sets them (lockstep::readTrajectorySettings).
+  lockstep::TrajectorySettings trajectory;
+  Timeline timeline;                     ///< as the player plays it: loaded (or the hold), fitted to the envelope
   bool use_observer = true;
   WrenchObserverParams observer;
   double observer_stale_timeout = 0.05;
   AdmittanceParams admittance;
   AdmittanceSettings admittance_settings;
+  bool use_virtual_environment = false;  ///< options.haptic_environment not empty
+  /// The virtual_environment node's settings as haptic.launch gives them (its YAML + handle_point).
+  lockstep::VirtualEnvironmentSettings virtual_environment;
 };
+
+/// haptic.launch's handle_point default for `vehicle` (m, body): (0, 0, -0.10) for the tilted
+/// hexarotor, 0 for the Crazyflie; throws for a vehicle haptic.launch does not run.
+Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle);
 
 /// Reads and validates everything; throws std::runtime_error naming the file and key.
 Scenario loadScenario(const ScenarioOptions& options);

@@ -1,13 +1,13 @@
 #pragma once
 /**
  * @file lockstep_participants.h
- * @brief The lockstep participants of flight.launch (trajectory player, wrench observer,
- *        admittance) as the batch runner runs them: the same core classes, fed in the same order
- *        with the same numbers as the ROS nodes feed them, without ROS. The controller is no
- *        replica: the node and the batch runner both run lockstep::ControllerParticipant
- *        (include/aerial_phri/lockstep/controller_participant.h).
+ * @brief The lockstep participants of flight.launch (wrench observer, admittance) as the batch
+ *        runner runs them: the same core classes, fed in the same order with the same numbers as
+ *        the ROS nodes feed them, without ROS. The controller and the trajectory player are no
+ *        replicas: the node and the batch runner both run lockstep::ControllerParticipant and
+ *        lockstep::TrajectoryParticipant (include/aerial_phri/lockstep/).
  *
- * Each mirrors the lockstep path of its node (trajectory_player.cpp, wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
+ * Each mirrors the lockstep path of its node (wrench_observer.cpp, admittance_shaper.cpp): the answer to state t_k is
  * computed from the state t_k and the other participants' outputs stamped t_{k-1}; the runner
  * delivers each output after every participant answered t_k, which is what the nodes' "newest
  * stamped before t_k" and pending_ logic amount to when every answer arrives. What the nodes do
@@ -35,21 +35,6 @@
 
 namespace aerial_phri {
 namespace batch {
-
-/// TrajectoryPlayer::onOdometry: the timeline sample for t_k - t_0 and the timeline's actions.
-class LockstepTrajectory {
- public:
-  explicit LockstepTrajectory(const Timeline& timeline) : timeline_(timeline) {}
-  /// The reference answering state stamp_ns (position p_W from its odometry), as the reader gets
-  /// it (message round trip); *actions: the takeoff / land requests made before that answer.
-  TrajectoryPoint answer(int64_t stamp_ns, const Eigen::Vector3d& p_W, std::vector<TimelineAction>* actions);
-
- private:
-  Timeline timeline_;
-  std::unique_ptr<TrajectoryGenerator> generator_;
-  int64_t t0_ = 0;
-  double last_t_ = -1.0;
-};
 
 /// WrenchObserverNode::resolve on the lockstep path: odometry and motor_speed/measured of t_k.
 class LockstepObserver {
