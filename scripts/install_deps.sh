@@ -27,6 +27,7 @@ PKGS=(
   python3-colcon-test-result
   rviz xvfb xauth libgl1-mesa-dri imagemagick  # rviz:=true, and rviz under Xvfb (scripts/screenshot_rviz.sh, rviz config test)
   python3-interactive-markers  # push_teleop's rviz marker (scripts/push_teleop)
+  python3-dask python3-distributed python3-pandas python3-optuna python3-tqdm python3-pytest  # sweeps and tuning on Dask (docs/sweeps.md)
   python3-venv  # the bridges' pinned venvs: pymavlink (scripts/mavlink_venv.sh), cflib (scripts/crazyflie_venv.sh)
 )
 
