@@ -29,6 +29,7 @@ import json
 import math
 import os
 import sys
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
@@ -54,12 +55,13 @@ class Param:
 
 #: The worked example (docs/sweeps.md): the tilted hexarotor's translational admittance stiffness
 #: (N/m, x y z; rotation kept at 2 N m/rad) and damping ratio, and the momentum observer's force
-#: gain (rad/s, fx fy fz; torque kept at 5). Stiffness bounded to 15-45 N/m: the compliance a person
+#: gain (rad/s, fx fy fz; torque kept at 5; from 0.8: a slower observer needs a longer
+#: tare/hold_time, >= 5 time constants, which the loader checks). Stiffness bounded to 15-45 N/m: the compliance a person
 #: should feel (1.5 N moves it 3.3-10 cm); recovery time alone would ask for the stiffest spring.
 HEXAROTOR_SPACE = {
     "admittance/stiffness": Param(15.0, 45.0, template=["x", "x", "x", 2.0, 2.0, 2.0]),
     "admittance/damping_ratio": Param(0.4, 2.0, template=["x", "x", "x", 1.0, 1.0, 1.0]),
-    "observer/momentum/gain": Param(0.3, 6.0, log=True, template=["x", "x", "x", 5.0, 5.0, 5.0]),
+    "observer/momentum/gain": Param(0.8, 6.0, log=True, template=["x", "x", "x", 5.0, 5.0, 5.0]),
 }
 
 #: The shipped values of the same settings (config/hexarotor_tilted_*.yaml), enqueued as trial 0.
@@ -144,6 +146,7 @@ def tune(base: _sweep.Study, space: Dict[str, Param], out_dir: str, n_trials: in
     _sweep.check_scenario(_candidate(base, space, probe))
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)  # constraints_func (3.1)
     sampler = optuna.samplers.TPESampler(seed=seed, constraints_func=lambda t: t.user_attrs["constraints"],
                                          n_startup_trials=max(8, in_flight))
     study = optuna.create_study(direction="minimize", sampler=sampler, study_name="aerial_phri_tune")
