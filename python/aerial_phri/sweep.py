@@ -40,11 +40,17 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Union
 
+from collections.abc import Mapping
+
 import numpy as np
 import pandas as pd
 
-__all__ = ["Study", "Uniform", "Choice", "SweepError", "run", "run_task", "trial_settings", "plot_summary",
-           "COLUMNS", "SWEEP_OPTIONS", "connect"]
+from . import _core
+from ._paths import package_dir
+
+__all__ = ["run_trials", "trial_columns", "sweep_defaults", "trial_range_defaults", "Study", "Uniform", "Choice",
+           "SweepError", "run", "run_task", "trial_settings", "plot_summary",
+           "COLUMNS", "connect"]
 
 #: The columns ``aerial_phri_batch sweep`` writes (writeTrialCsv, src/tools/batch/push_trial.cpp), in
 #: its order; a study's rows have these, then one column per sampled setting.
@@ -52,10 +58,6 @@ COLUMNS = ["run", "seed", "compliant", "model_scale", "force_N", "dir_x", "dir_y
            "point_y_m", "point_z_m", "push_start_s", "push_duration_s", "peak_deviation_m", "displacement_m",
            "f_over_k_m", "displacement_over_f_over_k", "recovery_time_s", "estimate_error_N", "estimate_error_rel",
            "saturation_time_s", "tared", "sim_time_s"]
-
-#: What ``aerial_phri_batch sweep`` changes from the ScenarioOptions defaults (batch_main.cpp): the
-#: trial starts hovering, the observer is tared at 2.5 s, the pushes are the sampled one only, 10 s.
-SWEEP_OPTIONS = {"pushes_file": "none", "duration": 10.0, "start_hovering": True, "tare_at": 2.5}
 
 #: TrialRanges fields (push_trial.h) a study may set; `seed` is the study's own.
 RANGE_KEYS = ("force", "direction", "point_radius", "push_start", "push_duration", "model_scale")
@@ -68,6 +70,59 @@ CONNECT_TIMEOUT_S = 10.0
 
 class SweepError(ValueError):
     """A study that cannot run as given (the message names the parameter or the address)."""
+
+
+# ------------------------------------------------------------------------------------------------
+# Trials: the batch runner's runTrial for a set of run indices (issue 20's Python API; the study
+# machinery below calls run_trials once per task and set of sampled settings)
+
+
+def trial_columns():
+    """The columns of ``aerial_phri_batch sweep --out FILE.csv``, in order: the keys of every
+    dict run_trials returns."""
+    return list(_core.trial_columns())
+
+
+def sweep_defaults():
+    """The ScenarioOptions run_trials starts from (the sweep CLI's: hovering, no scenario pushes,
+    10 s, tare at 2.5 s); pkg_dir filled with package_dir()."""
+    d = dict(_core.sweep_option_defaults())
+    d["pkg_dir"] = package_dir()
+    return d
+
+
+def trial_range_defaults():
+    """TrialRanges' fields and defaults: force (N), direction, point_radius (m), push_start (s),
+    push_duration (s), model_scale, seed."""
+    return dict(_core.trial_range_defaults())
+
+
+def run_trials(options, ranges, runs, *, threads=1):
+    """Runs the sampled push trials ``runs`` (indices; run i draws everything from ranges['seed'] + i)
+    on the scenario loaded once from ``options``, and returns one dict per run, in the order of
+    ``runs``, keyed exactly by trial_columns() with full-precision values (run, seed: int;
+    compliant, tared: bool; the rest float, NaN where the CSV prints nan).
+
+    options: ScenarioOptions fields (see sweep_defaults(); ``overrides`` a dict "<node>/<key>" ->
+    str | number | bool | list of numbers). ranges: TrialRanges fields (see trial_range_defaults();
+    a range is (min, max) or one number). The result of a run does not depend on which other runs,
+    or how many threads, share the call. The GIL is released while the trials run.
+
+    Raises ValueError naming the key for an unknown key, a wrong type (ParameterTypeError, also a
+    TypeError), an empty or inverted range, or a file or setting the scenario loader refuses.
+    """
+    if not isinstance(options, Mapping):
+        raise _core.ParameterTypeError("options must be a dict, got %s" % type(options).__name__)
+    if not isinstance(ranges, Mapping):
+        raise _core.ParameterTypeError("ranges must be a dict, got %s" % type(ranges).__name__)
+    if isinstance(runs, (str, bytes)) or not isinstance(runs, (Sequence, range)) and not hasattr(runs, "__iter__"):
+        raise _core.ParameterTypeError("runs must be a sequence of run indices, got %s" % type(runs).__name__)
+    opts = dict(options)
+    if not opts.get("pkg_dir"):
+        opts["pkg_dir"] = package_dir()
+    if not isinstance(threads, int) or isinstance(threads, bool):
+        raise _core.ParameterTypeError("threads must be an int, got %s" % type(threads).__name__)
+    return _core.run_trials(opts, dict(ranges), list(runs), threads)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -175,7 +230,7 @@ class Study:
     """What a sweep runs: trials 0 .. trials-1 of one scenario with sampled pushes and settings.
 
     options: ScenarioOptions fields (vehicle, law, observer, admittance, compliant, duration, ...;
-        SWEEP_OPTIONS under them) and `overrides` {"<node>/<key>": value} fixed for every trial;
+        sweep_defaults() under them) and `overrides` {"<node>/<key>": value} fixed for every trial;
     ranges: TrialRanges fields (force=(min, max) N, direction "sphere"|"horizontal", point_radius m,
         push_start, push_duration s, model_scale), the batch runner's defaults for the others;
     sample: {"<node>/<key>": Uniform | Choice} drawn per trial (see trial_settings);
@@ -233,7 +288,7 @@ class Study:
         return range(task * self.task_size, min(self.trials, (task + 1) * self.task_size))
 
     def scenario_options(self) -> Dict[str, Any]:
-        o = dict(SWEEP_OPTIONS)
+        o = sweep_defaults()  # aerial_phri_batch sweep's (hovering, tare at 2.5 s, 10 s) and pkg_dir here
         o.update(self.options)
         o["overrides"] = dict(self.options.get("overrides", {}))
         return o
@@ -285,18 +340,12 @@ def _jsonable(x):
 # One task (runs on a worker; pure: the same study and task give the same rows)
 
 
-def _core():
-    import aerial_phri  # the pybind11 module (src/python/); imported where the task runs
-    return aerial_phri
-
-
 def run_task(study: Union[Study, Dict[str, Any]], task: int) -> List[Dict[str, Any]]:
     """The rows of task `task` of `study` (a Study or its to_json()), in trial order.
 
     Trials sharing a set of sampled settings share one scenario load (aerial_phri.run_trials reads
     the files once per call); trials with continuous samples each load their own."""
     st = study if isinstance(study, Study) else Study.from_json(study)
-    core = _core()
     options = st.scenario_options()
     ranges = st.trial_ranges()
     groups: Dict[str, List[int]] = {}
@@ -310,7 +359,7 @@ def run_task(study: Union[Study, Dict[str, Any]], task: int) -> List[Dict[str, A
         o = dict(options)
         o["overrides"] = dict(options["overrides"])
         o["overrides"].update(settings[runs[0]][0])
-        for i, row in zip(runs, core.run_trials(o, ranges, runs)):
+        for i, row in zip(runs, run_trials(o, ranges, runs)):
             if int(row["run"]) != i:
                 raise RuntimeError("aerial_phri.run_trials returned run %s for run %d" % (row["run"], i))
             row = dict(row)
@@ -322,12 +371,11 @@ def run_task(study: Union[Study, Dict[str, Any]], task: int) -> List[Dict[str, A
 def check_scenario(study: Study) -> None:
     """Loads the study's scenario once here (no trial), so a bad option or setting fails before
     anything is sent to a cluster, naming it (aerial_phri.run_trials' message)."""
-    core = _core()
     o = study.scenario_options()
     values, _ = trial_settings(study.seed, 0, study.sample)
     o["overrides"].update(values)
     try:
-        core.run_trials(o, study.trial_ranges(), [])
+        run_trials(o, study.trial_ranges(), [])
     except (ValueError, KeyError, TypeError, RuntimeError) as e:
         raise SweepError("study: %s" % e) from e
 
