@@ -32,7 +32,6 @@ def test_empty_ranges_are_named():
 
 def test_unknown_scenario_option_and_setting_are_named_before_any_trial(tmp_path):
     # the scenario is loaded once in the caller (run_trials with no run) before anything is sent
-    t0 = time.process_time()
     with pytest.raises(sweep.SweepError, match="vehicel"):
         sweep.run(sweep.Study(trials=4, options={"vehicel": "hexarotor_tilted"}), str(tmp_path / "a"), workers=0)
     with pytest.raises(sweep.SweepError, match="admittance/stifness"):
@@ -51,6 +50,7 @@ def _free_port():
 
 
 def test_unreachable_scheduler_is_named_within_the_timeout(tmp_path):
+    import distributed  # noqa: F401  (its import is not the connect time printed below)
     addr = "tcp://127.0.0.1:%d" % _free_port()  # nothing listens there
     t0 = time.monotonic()
     with pytest.raises(sweep.SweepError, match="scheduler %s unreachable within 2 s" % addr):
