@@ -498,12 +498,25 @@ def connect(scheduler: Optional[str] = None, workers: Optional[int] = None, time
                 return Client(scheduler, timeout=timeout)
         except (OSError, TimeoutError) as e:
             raise SweepError("scheduler %s unreachable within %g s: %s" % (scheduler, timeout, e)) from None
+    _pin_package_for_children()
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                            silence_logs=40)
     client = Client(cluster)
     client._aerial_phri_cluster = cluster  # closed with the client (run() owns both)
     return client
+
+
+def _pin_package_for_children():
+    """LocalCluster's workers are spawned with this process's sys.path. In a catkin devel space,
+    importing aerial_phri put the source python/ first on it (catkin's generated __init__), where a
+    fresh process finds the package without its compiled _core: put the directory this process
+    imported aerial_phri from first, so the workers import the same package."""
+    import aerial_phri
+
+    parent = os.path.dirname(os.path.dirname(os.path.abspath(aerial_phri.__file__)))
+    if not sys.path or sys.path[0] != parent:
+        sys.path.insert(0, parent)
 
 
 def _close(client):
