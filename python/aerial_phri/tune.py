@@ -251,6 +251,14 @@ def plot_tuning(table: pd.DataFrame, params: Sequence[str], path: str, title: st
     return path
 
 
+def example_base(pushes: int = 40, seed: int = 7, task_size: int = 10) -> _sweep.Study:
+    """The worked example's pushes: hovering, tare at 2.5 s, a horizontal push of 0.5-3 N held 5 s
+    from 3.6-4 s (after the tare's 1 s window), 13 s of sim (4 s after the release)."""
+    return _sweep.Study(trials=pushes, seed=seed, task_size=task_size, options={"duration": 13.0},
+                        ranges={"force": (0.5, 3.0), "direction": "horizontal", "push_start": (3.6, 4.0),
+                                "push_duration": (5.0, 5.0)})
+
+
 def main(argv=None) -> int:
     """The worked example of docs/sweeps.md: python3 -m aerial_phri.tune --out DIR [...]."""
     import argparse
@@ -267,8 +275,7 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default=None)
     ap.add_argument("--workers", type=int, default=None)
     a = ap.parse_args(argv)
-    base = _sweep.Study(trials=a.pushes, seed=a.seed, task_size=a.task_size,
-                        ranges={"force": (0.5, 3.0), "direction": "horizontal", "push_duration": (2.5, 2.5)})
+    base = example_base(a.pushes, a.seed, a.task_size)
     try:
         tune(base, HEXAROTOR_SPACE, a.out, n_trials=a.candidates, in_flight=a.in_flight, seed=a.sampler_seed,
              scheduler=a.scheduler, workers=a.workers)
