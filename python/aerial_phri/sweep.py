@@ -59,9 +59,6 @@ COLUMNS = ["run", "seed", "compliant", "model_scale", "force_N", "dir_x", "dir_y
            "f_over_k_m", "displacement_over_f_over_k", "recovery_time_s", "estimate_error_N", "estimate_error_rel",
            "saturation_time_s", "tared", "sim_time_s"]
 
-#: TrialRanges fields (push_trial.h) a study may set; `seed` is the study's own.
-RANGE_KEYS = ("force", "direction", "point_radius", "push_start", "push_duration", "model_scale")
-_INTERVAL_KEYS = ("force", "push_start", "push_duration", "model_scale")
 _FORMAT = 1  # study.json layout version
 
 #: Longest wait for a scheduler given by address (s): an unreachable one fails in this time.
@@ -258,12 +255,14 @@ class Study:
             raise SweepError("task_size must be a whole number >= 1, got %r" % (self.task_size,))
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or not 0 <= self.seed < 2 ** 53 - self.trials:
             raise SweepError("seed must be a whole number in [0, 2^53 - trials), got %r" % (self.seed,))
+        defaults = trial_range_defaults()  # TrialRanges' fields (push_trial.h); `seed` is the study's own
+        known = [k for k in defaults if k != "seed"]
         for k, v in self.ranges.items():
             if k == "seed":
                 raise SweepError("ranges: 'seed' is the study's (Study.seed): trial i uses seed + i")
-            if k not in RANGE_KEYS:
-                raise SweepError("ranges: unknown parameter %r (known: %s)" % (k, ", ".join(RANGE_KEYS)))
-            if k in _INTERVAL_KEYS:
+            if k not in known:
+                raise SweepError("ranges: unknown parameter %r (known: %s)" % (k, ", ".join(known)))
+            if isinstance(defaults[k], (tuple, list)):
                 lo, hi = _interval(k, v)
                 if lo > hi:
                     raise SweepError("ranges %s: empty range (%g, %g) (min > max)" % (k, lo, hi))
@@ -620,11 +619,11 @@ def _submit(client, study: Study, spec, todo: List[int], out_dir: str):
             client.cancel([f for _, f in in_flight.values()])
 
 
-def _progress(enabled: bool, study: Study, initial: int):
+def _progress(enabled: bool, study: Study, initial: int, desc: str = "sweep", unit: str = "trial"):
     if enabled:
         try:
             from tqdm import tqdm
-            return tqdm(total=study.trials, initial=initial, unit="trial", desc="sweep", smoothing=0.05,
+            return tqdm(total=study.trials, initial=initial, unit=unit, desc=desc, smoothing=0.05,
                         file=sys.stderr, dynamic_ncols=True)
         except ImportError:  # tqdm is optional for the module (the CLI and the docs install it)
             pass

@@ -158,7 +158,7 @@ def tune(base: _sweep.Study, space: Dict[str, Param], out_dir: str, n_trials: in
     c = client if client is not None else _sweep.connect(scheduler, workers)
     reference = None
     rows = []
-    bar = _sweep._progress(progress, _sweep.Study(trials=n_trials), 0)
+    bar = _sweep._progress(progress, _sweep.Study(trials=n_trials), 0, desc="tune", unit="candidate")
     try:
         with ThreadPoolExecutor(max_workers=in_flight) as pool:
             number = 0

@@ -134,3 +134,8 @@ def test_rows_are_the_batch_runner_columns_and_a_sampled_setting_acts(tmp_path):
     # yields like its own spring (the observer's lag leaves a few tens of % after a 3 s push)
     assert ratio.between(0.5, 1.1).all()
     assert (tmp_path / "k" / "summary.png").stat().st_size > 10000
+
+
+def test_columns_are_the_batch_runners():
+    # sweep.COLUMNS (the plot's and the docs' names) is the C++ writeTrialCsv header, not a copy that drifts
+    assert sweep.COLUMNS == sweep.trial_columns()
