@@ -368,15 +368,28 @@ def run_task(study: Union[Study, Dict[str, Any]], task: int) -> List[Dict[str, A
 
 
 def check_scenario(study: Study) -> None:
-    """Loads the study's scenario once here (no trial), so a bad option or setting fails before
-    anything is sent to a cluster, naming it (aerial_phri.run_trials' message)."""
-    o = study.scenario_options()
-    values, _ = trial_settings(study.seed, 0, study.sample)
-    o["overrides"].update(values)
-    try:
-        run_trials(o, study.trial_ranges(), [])
-    except (ValueError, KeyError, TypeError, RuntimeError) as e:
-        raise SweepError("study: %s" % e) from e
+    """Loads the study's scenario here (no trial), so a bad option or setting fails before anything
+    is sent to a cluster, naming it (the loader's message): once with trial 0's sampled settings,
+    then with each end of every sampled range and each value of every list of choices."""
+    base, _ = trial_settings(study.seed, 0, study.sample)
+    variants = [base]
+    for key in sorted(study.sample):
+        spec = study.sample[key]
+        xs = [spec.low, spec.high] if isinstance(spec, Uniform) else list(spec.values)
+        for x in xs:
+            v = dict(base)
+            v[key] = _fill(spec.template, x)
+            if v not in variants:
+                variants.append(v)
+    ranges = study.trial_ranges()
+    for v in variants:
+        o = study.scenario_options()
+        o["overrides"].update(v)
+        try:
+            run_trials(o, ranges, [])
+        except (ValueError, KeyError, TypeError, RuntimeError) as e:
+            what = ", ".join("%s=%s" % (k, json.dumps(v[k])) for k in sorted(study.sample))
+            raise SweepError("study: %s%s" % (e, " (with %s)" % what if what else "")) from e
 
 
 # ------------------------------------------------------------------------------------------------
@@ -547,7 +560,13 @@ def run(study: Study, out_dir: str, scheduler: Optional[str] = None, workers: Op
     try:
         if todo and workers == 0 and client is None and not scheduler:
             for t in todo:
-                _store(study, out_dir, t, run_task(spec, t))
+                try:
+                    rows = run_task(spec, t)
+                except (ValueError, KeyError, TypeError, RuntimeError) as e:
+                    r = study.task_trials(t)
+                    raise SweepError("task %d (trials %d-%d) failed: %s: %s" %
+                                     (t, r.start, r.stop - 1, type(e).__name__, e)) from e
+                _store(study, out_dir, t, rows)
                 landed += 1
                 bar.update(len(study.task_trials(t)))
                 if on_task:

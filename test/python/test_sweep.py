@@ -40,7 +40,12 @@ def test_unknown_scenario_option_and_setting_are_named_before_any_trial(tmp_path
     with pytest.raises(sweep.SweepError, match="observer/momentum/gian"):
         sweep.run(sweep.Study(trials=4, options={"overrides": {"observer/momentum/gian": 1.0}}), str(tmp_path / "c"),
                   workers=0)
-    assert not (tmp_path / "a" / "chunks").exists(), "nothing written for a refused study"
+    # every choice and both ends of every range are loaded once before any trial: a bad one is named
+    with pytest.raises(sweep.SweepError, match=r"damping_ratio.*needs 6 values.*\(with admittance/damping_ratio=0.7\)"):
+        sweep.run(sweep.Study(trials=4, sample={"admittance/damping_ratio": sweep.Choice([[1, 1, 1, 1, 1, 1], 0.7])}),
+                  str(tmp_path / "d"), workers=0)
+    for d in "abcd":
+        assert not (tmp_path / d / "chunks").exists(), "nothing written for a refused study"
 
 
 def _free_port():
