@@ -17,6 +17,7 @@ checked against the batch runner's CSV (to its printed precision).
 """
 import argparse
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -45,17 +46,29 @@ def load():
 
 
 def timed_batch(binary, trials, threads, out):
+    """(wall s, CPU s of the batch process)."""
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run([binary, "sweep", "--runs", str(trials), "--threads", str(threads), "--out", out], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
+
+
+def _cpu(client):
+    # every worker process's CPU time plus this process's (the client, and LocalCluster's scheduler)
+    return sum(client.run(time.process_time).values()) + time.process_time()
 
 
 def timed_sweep(study, client, tmp):
+    """(wall s, CPU s of workers + client + scheduler, rows)."""
     d = tempfile.mkdtemp(dir=tmp)
+    c0 = _cpu(client)
     t0 = time.perf_counter()
     df = sweep.run(study, d, client=client, progress=False, plot=False, check=False)
-    return time.perf_counter() - t0, df
+    wall = time.perf_counter() - t0
+    return wall, _cpu(client) - c0, df
 
 
 def main():
@@ -75,9 +88,12 @@ def main():
     res = {}
     csv = os.path.join(tmp, "batch.csv")
     for threads in (1, 2):
-        res["batch%d" % threads] = min(timed_batch(binary, n, threads, csv) for _ in range(a.repeat))
-        print("  aerial_phri_batch sweep --threads %d: %.2f s (%.1f trials/s)  [load %s]" %
-              (threads, res["batch%d" % threads], n / res["batch%d" % threads], load()))
+        runs = [timed_batch(binary, n, threads, csv) for _ in range(a.repeat)]
+        res["batch%d" % threads] = min(w for w, _ in runs)
+        res["batch%d_cpu" % threads] = min(c for _, c in runs)
+        print("  aerial_phri_batch sweep --threads %d: %.2f s (%.1f trials/s), %.2f s CPU  [load %s]" %
+              (threads, res["batch%d" % threads], n / res["batch%d" % threads], res["batch%d_cpu" % threads],
+               load()))
     batch = pd.read_csv(csv)
 
     plain = sweep.Study(trials=n, seed=1, task_size=a.task_size)
@@ -91,19 +107,22 @@ def main():
         client.run(lambda: __import__("aerial_phri.sweep") and None)  # import on the workers before the clock
         start = time.perf_counter() - t0
         try:
-            best, df = None, None
-            for _ in range(a.repeat):
-                t, df = timed_sweep(plain, client, tmp)
-                best = t if best is None else min(best, t)
+            runs = [timed_sweep(plain, client, tmp) for _ in range(a.repeat)]
+            best = min(w for w, _, _ in runs)
+            df = runs[0][2]
             res["dask%d" % workers] = best
-            ts = min(timed_sweep(sampled, client, tmp)[0] for _ in range(a.repeat))
+            res["dask%d_cpu" % workers] = min(c for _, c, _ in runs)
+            sr = [timed_sweep(sampled, client, tmp) for _ in range(a.repeat)]
+            ts = min(w for w, _, _ in sr)
             res["dask%d_sampled" % workers] = ts
+            res["dask%d_sampled_cpu" % workers] = min(c for _, c, _ in sr)
         finally:
             client.close()
             cluster.close()
-        print("  aerial_phri.sweep, LocalCluster of %d worker(s): %.2f s (%.1f trials/s); a setting sampled per "
-              "trial (a scenario load each): %.2f s; cluster start-up %.1f s  [load %s]" %
-              (workers, best, n / best, ts, start, load()))
+        print("  aerial_phri.sweep, LocalCluster of %d worker(s): %.2f s (%.1f trials/s), %.2f s CPU; a setting "
+              "sampled per trial (a scenario load each): %.2f s, %.2f s CPU; cluster start-up %.1f s  [load %s]" %
+              (workers, best, n / best, res["dask%d_cpu" % workers], ts, res["dask%d_sampled_cpu" % workers], start,
+               load()))
         # same trials: the batch CSV prints 4-6 decimals
         for col in ("force_N", "peak_deviation_m", "displacement_m", "estimate_error_N"):
             if not np.allclose(df[col], batch[col], rtol=0, atol=1e-5, equal_nan=True):
@@ -115,8 +134,12 @@ def main():
           (1e3 * over, 1e3 * per_batch, 100 * over / per_batch))
     print("2 workers vs 1: %.2fx (target >= 1.8x on 2 cores); aerial_phri_batch 2 threads vs 1: %.2fx" %
           (res["dask1"] / res["dask2"], res["batch1"] / res["batch2"]))
-    print("a scenario load per trial (continuous sampled setting): %+.2f ms per trial on 1 worker" %
-          (1e3 * (res["dask1_sampled"] - res["dask1"]) / n))
+    cpu_over = (res["dask1_cpu"] - res["batch1_cpu"]) / n
+    print("CPU time per trial (load-independent): aerial_phri_batch %.2f ms, aerial_phri.sweep on 1 worker %.2f ms "
+          "(workers + client + scheduler): %+.1f %%" % (1e3 * res["batch1_cpu"] / n, 1e3 * res["dask1_cpu"] / n,
+                                                       100 * cpu_over / (res["batch1_cpu"] / n)))
+    print("a scenario load per trial (continuous sampled setting): %+.2f ms wall, %+.2f ms CPU per trial on 1 worker" %
+          (1e3 * (res["dask1_sampled"] - res["dask1"]) / n, 1e3 * (res["dask1_sampled_cpu"] - res["dask1_cpu"]) / n))
     print("load average at the end %s" % load())
     shutil.rmtree(tmp, ignore_errors=True)
 
