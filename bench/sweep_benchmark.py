@@ -79,8 +79,6 @@ def main():
     ap.add_argument("--batch", default=None)
     a = ap.parse_args()
     binary = find_batch(a.batch)
-    from distributed import Client, LocalCluster
-
     tmp = tempfile.mkdtemp(prefix="aerial_phri_sweep_bench_")
     n = a.trials
     print("sweep benchmark: %d trials of 10 s sim, tasks of %d; %d cores; load average at start %s" %
@@ -98,12 +96,10 @@ def main():
 
     plain = sweep.Study(trials=n, seed=1, task_size=a.task_size)
     sampled = sweep.Study(trials=n, seed=1, task_size=a.task_size,
-                          sample={"observer/momentum/gain": sweep.Uniform(0.7, 0.9, template=["x", "x", "x", 5, 5, 5])})
+                          sample={"observer/momentum/gain": sweep.Uniform(0.8, 1.0, template=["x", "x", "x", 5, 5, 5])})
     for workers in (1, 2):
         t0 = time.perf_counter()
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=40, local_directory=tmp)
-        client = Client(cluster)
+        client = sweep.connect(workers=workers)  # LocalCluster, processes, 1 thread each (as sweep.run's default)
         client.run(lambda: __import__("aerial_phri.sweep") and None)  # import on the workers before the clock
         start = time.perf_counter() - t0
         try:
@@ -117,15 +113,14 @@ def main():
             res["dask%d_sampled" % workers] = ts
             res["dask%d_sampled_cpu" % workers] = min(c for _, c, _ in sr)
         finally:
-            client.close()
-            cluster.close()
+            sweep._close(client)
         print("  aerial_phri.sweep, LocalCluster of %d worker(s): %.2f s (%.1f trials/s), %.2f s CPU; a setting "
               "sampled per trial (a scenario load each): %.2f s, %.2f s CPU; cluster start-up %.1f s  [load %s]" %
               (workers, best, n / best, res["dask%d_cpu" % workers], ts, res["dask%d_sampled_cpu" % workers], start,
                load()))
-        # same trials: the batch CSV prints 4-6 decimals
+        # same trials: the batch CSV prints 4-6 decimals (force_N 4)
         for col in ("force_N", "peak_deviation_m", "displacement_m", "estimate_error_N"):
-            if not np.allclose(df[col], batch[col], rtol=0, atol=1e-5, equal_nan=True):
+            if not np.allclose(df[col], batch[col], rtol=0, atol=1e-4, equal_nan=True):
                 print("  WARNING: column %s differs from aerial_phri_batch's" % col)
 
     per_batch = res["batch1"] / n
