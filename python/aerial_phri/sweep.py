@@ -497,6 +497,14 @@ def _finish(study: Study, out_dir: str, plot: bool) -> pd.DataFrame:
 # Clusters
 
 
+#: Dask settings for the embedded LocalCluster (and recommended for `dask worker`, docs/sweeps.md):
+#: the worker's statistical profiler (a stack sample every 10 ms) and the 20 ms event-loop health
+#: tick cost CPU time in proportion to wall time, about 6 % of a core per worker when idle on this
+#: machine; a sweep task is one long C++ call that gains nothing from either.
+QUIET_DASK = {"distributed.worker.profile.enabled": False, "distributed.admin.tick.interval": "200ms",
+              "distributed.admin.system-monitor.interval": "2s", "distributed.worker.memory.monitor-interval": "1s"}
+
+
 def connect(scheduler: Optional[str] = None, workers: Optional[int] = None, timeout: float = CONNECT_TIMEOUT_S):
     """A dask.distributed Client: to `scheduler` (an address, e.g. tcp://host:8786) or to a new
     LocalCluster of `workers` processes with one thread each (default: this machine's cores).
@@ -512,8 +520,9 @@ def connect(scheduler: Optional[str] = None, workers: Optional[int] = None, time
             raise SweepError("scheduler %s unreachable within %g s: %s" % (scheduler, timeout, e)) from None
     _pin_package_for_children()
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=40)
+    with dask.config.set(QUIET_DASK):
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=40)
     client = Client(cluster)
     client._aerial_phri_cluster = cluster  # closed with the client (run() owns both)
     return client
