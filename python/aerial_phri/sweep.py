@@ -8,8 +8,8 @@ draws its push, model scale and noise from seed + i (as ``aerial_phri_batch swee
 seed`` run i does) and its sampled settings from numpy's SeedSequence([seed, i]): a row depends
 on the study and its index only, never on the workers, their number or their order.
 
-Trials are grouped into tasks of ``task_size`` trials (the task is Dask's unit of work; one task
-costs the scheduler about a millisecond, so tasks of 25 trials of ~30 ms keep that below 0.2 %).
+Trials are grouped into tasks of ``task_size`` trials (the task is Dask's unit of work: what it
+costs, scheduling, transfer, a chunk written, is shared by its trials of 25-50 ms each).
 Each finished task lands, through the client, as one CSV chunk in the study directory
 (``chunks/task_NNNNNN.csv``, written to a temporary file and renamed: a chunk is whole or
 absent, and writing it twice writes the same bytes). A rerun of the same study in the same
@@ -563,11 +563,15 @@ def run(study: Study, out_dir: str, scheduler: Optional[str] = None, workers: Op
     _prepare_dir(study, out_dir)
     done = _done_tasks(study, out_dir)
     todo = [t for t in range(study.tasks) if t not in done]
+    inline = workers == 0 and client is None and not scheduler
+    c, own = client, False
+    if todo and not inline and c is None:
+        c, own = connect(scheduler, workers), True  # an unreachable scheduler fails here, before the bar
     bar = _progress(progress, study, sum(len(study.task_trials(t)) for t in done))
     spec = study.to_json()
     landed = len(done)
     try:
-        if todo and workers == 0 and client is None and not scheduler:
+        if todo and inline:
             for t in todo:
                 try:
                     rows = run_task(spec, t)
@@ -581,19 +585,15 @@ def run(study: Study, out_dir: str, scheduler: Optional[str] = None, workers: Op
                 if on_task:
                     on_task(landed, study.tasks)
         elif todo:
-            own = client is None
-            c = client if client is not None else connect(scheduler, workers)
-            try:
-                for t in _submit(c, study, spec, todo, out_dir):
-                    landed += 1
-                    bar.update(len(study.task_trials(t)))
-                    if on_task:
-                        on_task(landed, study.tasks)
-            finally:
-                if own:
-                    _close(c)
+            for t in _submit(c, study, spec, todo, out_dir):
+                landed += 1
+                bar.update(len(study.task_trials(t)))
+                if on_task:
+                    on_task(landed, study.tasks)
     finally:
         bar.close()
+        if own:
+            _close(c)
     return _finish(study, out_dir, plot)
 
 
@@ -685,7 +685,7 @@ def plot_summary(df: pd.DataFrame, path: str, title: str = "", color_by: Optiona
         color_by = extra[0] if extra else None
     c = df[color_by] if color_by else None
     kw = dict(s=7, alpha=0.6, c=c, cmap="viridis") if c is not None else dict(s=7, alpha=0.6, color="tab:blue")
-    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
     sc = ax[0, 0].scatter(df["force_N"], 1e3 * df["peak_deviation_m"], **kw)
     ax[0, 0].set(xlabel="push force |F| (N)", ylabel="peak deviation from the nominal reference (mm)")
     ax[0, 1].scatter(1e3 * df["f_over_k_m"], 1e3 * df["displacement_m"], **kw)
