@@ -141,9 +141,14 @@ def tune(base: _sweep.Study, space: Dict[str, Param], out_dir: str, n_trials: in
     if defaults is None and space is HEXAROTOR_SPACE:
         defaults = HEXAROTOR_DEFAULTS
     os.makedirs(out_dir, exist_ok=True)
-    # One check of the scenario with the first candidate's settings: a bad key fails here.
-    probe = {k: (defaults or {}).get(k, p.low) for k, p in space.items()}
-    _sweep.check_scenario(_candidate(base, space, probe))
+    # The scenario loaded with the first candidate's settings and with each end of the space: a bad
+    # key or an end a node refuses fails here, named, before any trial runs.
+    first = {k: (defaults or {}).get(k, p.low) for k, p in space.items()}
+    for probe in (first, {k: p.low for k, p in space.items()}, {k: p.high for k, p in space.items()}):
+        try:
+            _sweep.check_scenario(_candidate(base, space, probe))
+        except _sweep.SweepError as e:
+            raise _sweep.SweepError("tune: %s (with %s)" % (e, ", ".join("%s=%g" % kv for kv in sorted(probe.items()))))
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)  # constraints_func (3.1)
@@ -151,7 +156,7 @@ def tune(base: _sweep.Study, space: Dict[str, Param], out_dir: str, n_trials: in
                                          n_startup_trials=max(8, in_flight))
     study = optuna.create_study(direction="minimize", sampler=sampler, study_name="aerial_phri_tune")
     if defaults:
-        study.enqueue_trial({k: float(defaults[k]) for k in space})
+        study.enqueue_trial({k: float(defaults[k]) for k in space if k in defaults})
     dists = {k: optuna.distributions.FloatDistribution(p.low, p.high, log=p.log) for k, p in space.items()}
 
     own = client is None

@@ -57,3 +57,11 @@ def test_overshoot_of_the_damping_ratio():
     # mass-spring-damper step response: 16.3 % at zeta 0.5, none from zeta 1
     assert tune.overshoot(0.5) == pytest.approx(0.1630, abs=1e-4)
     assert tune.overshoot(1.0) == 0.0 and tune.overshoot(1.5) == 0.0
+
+
+def test_an_end_of_the_space_a_node_refuses_is_named_before_any_trial(tmp_path):
+    # an observer gain of 0.3 rad/s: the tare's 6.5 s hold is shorter than 5 time constants
+    space = {"observer/momentum/gain": tune.Param(0.3, 2.0, template=["x", "x", "x", 5, 5, 5])}
+    with pytest.raises(sweep.SweepError, match=r"tare/hold_time.*observer/momentum/gain=0.3"):
+        tune.tune(sweep.Study(**BASE), space, str(tmp_path / "z"), n_trials=2, workers=1)
+    assert not (tmp_path / "z" / "candidate_0000").exists()
