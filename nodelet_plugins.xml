@@ -41,4 +41,9 @@
       <description>Writes chosen topics to a rosbag as an optional lockstep participant: nothing is lost at any speed.</description>
     </class>
   </library>
+  <library path="lib/libaerial_phri_test_nodelets">
+    <class name="aerial_phri/plain_subscriber_probe" type="aerial_phri_test::PlainSubscriberProbe" base_class_type="nodelet::Nodelet">
+      <description>Test only (test/ros/executor/plain_subscriber.test): plain ros::Subscribers on lockstep topics in the simulator's manager.</description>
+    </class>
+  </library>
 </class_libraries>

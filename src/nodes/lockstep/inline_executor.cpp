@@ -81,17 +81,21 @@ void InlineExecutor::leave(const std::shared_ptr<Member>& m) {
   m->notify();
   m->wake();
   if (m->fallback.joinable()) m->fallback.join();
-  std::lock_guard<std::mutex> l(list_mutex_);
-  for (auto it = members_.begin(); it != members_.end(); ++it) {
-    if (*it == m) {
-      members_.erase(it);
-      break;
+  {
+    std::lock_guard<std::mutex> l(list_mutex_);
+    for (auto it = members_.begin(); it != members_.end(); ++it) {
+      if (*it == m) {
+        members_.erase(it);
+        break;
+      }
     }
+    generation_.fetch_add(1, std::memory_order_release);
   }
-  generation_.fetch_add(1, std::memory_order_release);
   // The claimer's thread may hold an older snapshot with this member, and may be inside one of its
   // callbacks right now (a nodelet unloaded mid-run): wait for that callback to return, and mark
-  // the member so that nobody runs its queue again before the participant is destroyed.
+  // the member so that nobody runs its queue again before the participant is destroyed. Not under
+  // list_mutex_: that callback may itself need it (join, size, a stall's wakeAll), and would never
+  // return.
   std::lock_guard<std::mutex> g(m->service);
   m->gone = true;
 }
@@ -128,6 +132,8 @@ bool InlineExecutor::claim(const std::string& by) {
     stalled_.store(false);
     progress_.store(0);
     claimed_.store(true, std::memory_order_release);
+    // A previous run's hand-overs (its stamps) say nothing about this one's messages.
+    LockstepTopics::clearRecent();
     LockstepTopics::setActive(true);  // lockstep topics hand messages over directly from now on
     for (const auto& m : members_) m->wake();  // out of callAvailable(timeout): park now
   }
@@ -149,6 +155,9 @@ void InlineExecutor::release() {
   watchdog_cv_.notify_all();
   if (watchdog_.joinable()) watchdog_.join();
   LockstepTopics::setActive(false);
+  // roscpp alone from now on: a later run in this process (threads, or a restarted clock) must not
+  // find this run's stamps in the ring.
+  LockstepTopics::clearRecent();
   claimed_.store(false, std::memory_order_release);
   stalled_.store(false);
   wakeAll();

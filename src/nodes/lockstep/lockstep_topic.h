@@ -24,15 +24,23 @@
  * roscpp's intra-process path gives) in either mode, so a run is identical with or without the
  * direct hand-over (test/ros/executor/executor_identical.test).
  *
- * Limit: while the simulator runs inline, a nodelet in its manager that subscribes to a lockstep
- * topic with a plain ros::Subscriber (not through LockstepSubscriber) gets that topic only while
- * another process also subscribes to it. Every aerial_phri nodelet subscribes through this header;
- * a nodelet of your own in the simulator's manager should too (or run with `~executor: threads`).
+ * Foreign in-process subscribers: roscpp counts every subscription of a topic in one process as
+ * one link, so a plain ros::Subscriber in the simulator's manager (a nodelet of your own, not
+ * through LockstepSubscriber) is invisible to the publisher's link count. Each hand-over compares
+ * roscpp's callbacks on the topic with this process's LockstepSubscribers of it; while there are
+ * more, the topic is not handed over at all (one named ROS_WARN; its messages go through roscpp as
+ * without the hand-over, so that subscriber gets every one) until they match again.
+ *
+ * The ring of recently handed-over messages (how roscpp's copies are recognised) is cleared on
+ * claim and release (InlineExecutor) and when a topic's stamps go back (a restarted clock). A typed
+ * LockstepSubscriber must not queue more than the ring holds (kRing): subscribe() throws
+ * std::invalid_argument naming the topic and both depths.
  */
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <typeinfo>
 #include <vector>
@@ -71,6 +79,9 @@ struct LockstepMessage {
 /// (lockstep_topic_shape_shifter.h). Null: cannot take it (the sink warns once).
 template <class M>
 struct LockstepConvert {
+  /// roscpp's copies reach this subscriber as the published object (recognised by address), so its
+  /// roscpp queue must not outlast the ring (LockstepTopics::kRing). Converting specialisations: false.
+  static constexpr bool kSameObject = true;
   static boost::shared_ptr<M const> from(const LockstepMessage& m) {
     if (!m.type || *m.type != typeid(M)) return {};
     return boost::static_pointer_cast<M const>(m.msg);
@@ -93,16 +104,29 @@ class LockstepSink {
 class LockstepTopics {
  public:
   class Channel;
+  /// Messages per topic whose roscpp copies are recognised (and dropped) after a direct hand-over.
+  static constexpr uint32_t kRing = 128;
   /// The channel of a resolved topic name (created on first use, never freed).
   static std::shared_ptr<Channel> channel(const std::string& resolved_topic);
   /// True while a simulator of this process runs its participants inline (InlineExecutor::claim).
   static bool active();
   static void setActive(bool on);
+  /// Forgets every topic's recently handed-over messages (InlineExecutor claim and release: a run
+  /// that follows may restart the clock, and a stale stamp would drop roscpp's copy of a new message).
+  static void clearRecent();
+  /// Subscribers of a topic in this process that are not LockstepSubscribers, as last counted by a
+  /// hand-over on it (0 before the first); while > 0 the topic is not handed over.
+  static size_t foreignSubscribers(const std::string& resolved_topic);
 
   // Channel operations (a Channel's layout stays in the .cpp).
   static void addSink(Channel& c, LockstepSink* s);
   static void removeSink(Channel& c, LockstepSink* s);
-  /// Hands m to every sink; returns how many there were (0: nobody in this process listens).
+  /// Brackets a LockstepSubscriber's set-up or shut-down (its sink and its roscpp callback come and
+  /// go one after the other): meanwhile the foreign count keeps its last value.
+  static void beginChange(Channel& c);
+  static void endChange(Channel& c);
+  /// Hands m to every sink; returns how many there were (0: nobody in this process listens, or a
+  /// foreign in-process subscriber is there: then the publisher goes through roscpp alone).
   static size_t deliver(Channel& c, const LockstepMessage& m);
   /// Whether msg was handed over directly lately (roscpp's copy of it is then dropped): the same
   /// object, or, for a converted copy (stamp given), a message of this process with that stamp.
@@ -179,8 +203,23 @@ class LockstepSubscriber {
   static LockstepSubscriber subscribe(ros::NodeHandle& nh, const std::string& topic, uint32_t queue_size,
                                       const boost::function<void(const ros::MessageEvent<M const>&)>& callback,
                                       const ros::TransportHints& hints = ros::TransportHints()) {
+    const std::string resolved = nh.resolveName(topic);
+    // roscpp keeps up to queue_size copies (0: unbounded); older than the ring, a copy of a message
+    // handed over directly would no longer be recognised and would run a second time.
+    if (LockstepConvert<M>::kSameObject && (queue_size == 0 || queue_size > LockstepTopics::kRing))
+      throw std::invalid_argument("lockstep topic " + resolved + ": subscriber queue_size " +
+                                  (queue_size == 0 ? std::string("0 (unbounded)") : std::to_string(queue_size)) +
+                                  " is deeper than the direct hand-over's ring of " +
+                                  std::to_string(LockstepTopics::kRing) +
+                                  " messages (roscpp's older copies would be delivered twice): use 1.." +
+                                  std::to_string(LockstepTopics::kRing));
     LockstepSubscriber s;
-    auto channel = LockstepTopics::channel(nh.resolveName(topic));
+    auto channel = LockstepTopics::channel(resolved);
+    LockstepTopics::beginChange(*channel);
+    struct EndChange {
+      LockstepTopics::Channel& c;
+      ~EndChange() { LockstepTopics::endChange(c); }
+    } end_change{*channel};
     auto sink = std::make_shared<Sink<M>>(channel, nh.getCallbackQueue(), callback);
     // roscpp's copy of a message handed over directly: already delivered.
     boost::function<void(const ros::MessageEvent<M const>&)> from_ros =
@@ -192,8 +231,9 @@ class LockstepSubscriber {
           if (LockstepTopics::handedOver(*channel, e.getConstMessage().get(), converted ? &stamp : nullptr)) return;
           callback(e);
         };
-    s.sub_ = std::make_shared<ros::Subscriber>(nh.subscribe<M>(topic, queue_size, from_ros, ros::VoidConstPtr(), hints));
-    s.sink_ = sink;
+    s.impl_ = std::make_shared<Impl>(channel);
+    s.impl_->sink = sink;
+    s.impl_->sub = nh.subscribe<M>(topic, queue_size, from_ros, ros::VoidConstPtr(), hints);
     return s;
   }
   /// Member-function callbacks taking the message or its event.
@@ -216,16 +256,26 @@ class LockstepSubscriber {
                         hints);
   }
 
-  uint32_t getNumPublishers() const { return sub_ ? sub_->getNumPublishers() : 0; }
-  std::string getTopic() const { return sub_ ? sub_->getTopic() : std::string(); }
-  void shutdown() {
-    sink_.reset();  // first: no more direct deliveries, pending ones removed from the queue
-    if (sub_) sub_->shutdown();
-    sub_.reset();
-  }
-  explicit operator bool() const { return sub_ && static_cast<bool>(*sub_); }
+  uint32_t getNumPublishers() const { return impl_ ? impl_->sub.getNumPublishers() : 0; }
+  std::string getTopic() const { return impl_ ? impl_->sub.getTopic() : std::string(); }
+  void shutdown() { impl_.reset(); }
+  explicit operator bool() const { return impl_ && static_cast<bool>(impl_->sub); }
 
  private:
+  /// The sink and the roscpp subscription, shared by copies; the last copy takes both down.
+  struct Impl {
+    explicit Impl(std::shared_ptr<LockstepTopics::Channel> c) : channel(std::move(c)) {}
+    ~Impl() {
+      LockstepTopics::beginChange(*channel);
+      sink.reset();  // first: no more direct deliveries, pending ones removed from the queue
+      sub.shutdown();
+      LockstepTopics::endChange(*channel);
+    }
+    std::shared_ptr<LockstepTopics::Channel> channel;
+    std::shared_ptr<LockstepSink> sink;
+    ros::Subscriber sub;
+  };
+
   /// A direct delivery waiting on the subscriber's queue.
   template <class M>
   class Call : public ros::CallbackInterface {
@@ -287,8 +337,7 @@ class LockstepSubscriber {
     bool warned_ = false;
   };
 
-  std::shared_ptr<ros::Subscriber> sub_;
-  std::shared_ptr<LockstepSink> sink_;
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace aerial_phri

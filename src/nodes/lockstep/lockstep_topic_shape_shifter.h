@@ -43,6 +43,8 @@ inline ros::Time headerStamp(const topic_tools::ShapeShifter& m) {
 
 template <>
 struct LockstepConvert<topic_tools::ShapeShifter> {
+  // A new object per message: roscpp's copy is recognised by its stamp, its queue depth is free.
+  static constexpr bool kSameObject = false;
   static boost::shared_ptr<topic_tools::ShapeShifter const> from(const LockstepMessage& m) {
     if (!m.serialize || !m.serialized_length) return {};
     const uint32_t n = m.serialized_length(m.msg.get());

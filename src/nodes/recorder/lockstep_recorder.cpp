@@ -45,8 +45,6 @@ LockstepRecorder::LockstepRecorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
     throw std::runtime_error("`" + pnh.resolveName("bag") + "` = '" + bag_path_ + "' cannot be written: " + e.what());
   }
   open_ = true;
-  ack_pub_ = LockstepPublisher<geometry_msgs::PointStamped>(nh_, ack, 100);
-  done_pub_ = nh_.advertise<std_msgs::String>("recorder/done", 1, true);
   for (size_t i = 0; i < topics_.size(); ++i) {
     // Deep queues: lockstep bounds the backlog to about one period, this only absorbs bursts.
     topics_[i].sub = LockstepSubscriber::subscribe<topic_tools::ShapeShifter>(
@@ -55,6 +53,12 @@ LockstepRecorder::LockstepRecorder(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
             [this, i](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) { onMessage(i, e); }),
         ros::TransportHints().tcpNoDelay());
   }
+  // Only now, with every topic subscribed: the simulator awaits this publisher and sends its first
+  // state soon after, so an earlier one let a loaded machine lose the first answers (issue 20:
+  // executor_identical once found 10001 vs 10000 motor_speed/command).
+  ack_pub_ = LockstepPublisher<geometry_msgs::PointStamped>(nh_, ack, 100);
+  done_pub_ = nh_.advertise<std_msgs::String>("recorder/done", 1, true);
+  acking_.store(true, std::memory_order_release);
   ROS_INFO("lockstep_recorder: %zu topic(s) -> %s, answering %s on %s%s", topics_.size(), bag_path_.c_str(),
            state.c_str(), nh_.resolveName(ack).c_str(), stop_after_ > 0.0 ? " (closes at stop_after)" : "");
 }
@@ -88,22 +92,14 @@ void LockstepRecorder::onMessage(size_t i, const ros::MessageEvent<topic_tools::
     stamp = headerStamp(*m);
     if (t.have_last && stamp == t.last_stamp) {  // a republished state or a repeated answer
       ++t.duplicates;
-      if (t.is_state) {
-        geometry_msgs::PointStamped ack;
-        ack.header.stamp = stamp;
-        ack_pub_.publish(ack);
-      }
+      if (t.is_state) ack(stamp);
       return;
     }
     t.have_last = true;
     t.last_stamp = stamp;
   }
   if (!open_) {  // closed (stop_after): still a participant, so go on answering states
-    if (t.is_state && t.has_header) {
-      geometry_msgs::PointStamped ack;
-      ack.header.stamp = stamp;
-      ack_pub_.publish(ack);
-    }
+    if (t.is_state && t.has_header) ack(stamp);
     return;
   }
   if (stop_after_ > 0.0 && t.has_header && stamp.toSec() > stop_after_ + 1e-9) {
@@ -112,9 +108,7 @@ void LockstepRecorder::onMessage(size_t i, const ros::MessageEvent<topic_tools::
     // complete.
     if (t.is_state) {
       close("stop_after reached");
-      geometry_msgs::PointStamped ack;
-      ack.header.stamp = stamp;
-      ack_pub_.publish(ack);
+      ack(stamp);
     }
     return;
   }
@@ -126,11 +120,15 @@ void LockstepRecorder::onMessage(size_t i, const ros::MessageEvent<topic_tools::
     AERIAL_PHRI_ERROR_THROTTLE(1.0, "lockstep_recorder: writing %s to %s failed: %s", t.name.c_str(),
                                bag_path_.c_str(), e.what());
   }
-  if (t.is_state && t.has_header) {
-    geometry_msgs::PointStamped ack;
-    ack.header.stamp = stamp;
-    ack_pub_.publish(ack);
-  }
+  if (t.is_state && t.has_header) ack(stamp);
+}
+
+void LockstepRecorder::ack(const ros::Time& stamp) {
+  // A state before the constructor advertised the answer (a run already going): not yet a participant.
+  if (!acking_.load(std::memory_order_acquire)) return;
+  geometry_msgs::PointStamped a;
+  a.header.stamp = stamp;
+  ack_pub_.publish(a);
 }
 
 }  // namespace aerial_phri

@@ -25,6 +25,7 @@
  * simulator's republished t_k after a timeout is not written twice); bag time = header stamp
  * (receipt time for header-less messages such as /tf).
  */
+#include <atomic>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,6 +58,7 @@ class LockstepRecorder {
   };
   void onMessage(size_t topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& event);
   void close(const char* why);
+  void ack(const ros::Time& stamp);  // answers the state stamped `stamp` (once ack_pub_ exists)
 
   ros::NodeHandle nh_;
   std::string bag_path_;
@@ -66,6 +68,7 @@ class LockstepRecorder {
   std::vector<Topic> topics_;
   LockstepPublisher<geometry_msgs::PointStamped> ack_pub_;  // the lockstep answer
   ros::Publisher done_pub_;
+  std::atomic<bool> acking_{false};  // set once ack_pub_ is advertised (after every subscription)
 };
 
 }  // namespace aerial_phri

@@ -21,6 +21,8 @@ struct AnyStamped {
 /// A message handed over directly (lockstep_topic.h): only its stamp, no serialization.
 template <>
 struct LockstepConvert<AnyStamped> {
+  // A new object per message: roscpp's copy is recognised by its stamp, its queue depth is free.
+  static constexpr bool kSameObject = false;
   static boost::shared_ptr<AnyStamped const> from(const LockstepMessage& m) {
     auto a = boost::make_shared<AnyStamped>();
     a->stamp = m.stamp;

@@ -2,10 +2,13 @@
 // simulator runs inline, a message reaches this process's LockstepSubscribers as the same object,
 // once, with this process as its publisher, and roscpp's header.seq count goes on; roscpp still
 // carries it to other processes (a relay here) and carries other processes' messages in; a plain
-// in-process ros::Subscriber gets it only while another process also subscribes (the stated limit).
+// in-process ros::Subscriber takes the topic off the hand-over and gets every message; typed queues
+// deeper than the ring are refused; the ring is cleared on release and on a time jump.
 // Run by lockstep_topic.test, which starts two topic_tools relays: /lt/watched -> /lt/watched_out
 // (an outside subscriber) and /lt/foreign_src -> /lt/foreign (an outside publisher).
 #include <atomic>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <geometry_msgs/PointStamped.h>
@@ -13,6 +16,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include "../../../src/nodes/lockstep/inline_executor.h"
 #include "../../../src/nodes/lockstep/lockstep_topic.h"
 #include "../../../src/nodes/lockstep/lockstep_topic_shape_shifter.h"
 #include "../../../src/nodes/simulator/multirotor_sim_any_stamped.h"
@@ -62,15 +66,13 @@ class LockstepTopicTest : public ::testing::Test {
 
 TEST_F(LockstepTopicTest, HandsOverTheSameObjectOnceWhileActive) {
   LockstepPublisher<Msg> pub(nh_, "/lt/solo", 10);
-  Received got, plain_got;
+  Received got;
   auto sub = LockstepSubscriber::subscribe<Msg>(nh_, "/lt/solo", 10,
                                                 boost::function<void(const ros::MessageEvent<Msg const>&)>(boost::ref(got)));
-  ros::Subscriber plain = nh_.subscribe<Msg>(
-      "/lt/solo", 10, boost::function<void(const ros::MessageEvent<Msg const>&)>(boost::ref(plain_got)));
   ASSERT_TRUE(spinUntil(q_, [&] { return pub.getNumSubscribers() == 1; })) << "no intra-process link";
   ros::PublicationPtr publication = ros::TopicManager::instance()->lookupPublication("/lt/solo");
   ASSERT_TRUE(publication);
-  const uint32_t seq0 = publication->getSequence();
+  uint32_t seq0 = publication->getSequence();
 
   LockstepTopics::setActive(true);
   std::vector<boost::shared_ptr<Msg const>> sent;
@@ -85,15 +87,52 @@ TEST_F(LockstepTopicTest, HandsOverTheSameObjectOnceWhileActive) {
     EXPECT_EQ(got.msgs[k].get(), sent[k].get()) << "message " << k << " is not the published object";
     EXPECT_EQ(got.publishers[k], ros::this_node::getName());
   }
-  // Nobody outside this process listens: roscpp did not carry it (the plain subscriber saw
-  // nothing: the documented limit), but counted it, so header.seq goes on as before.
-  EXPECT_EQ(plain_got.msgs.size(), 0u);
+  // Nobody outside this process listens: roscpp did not carry it, but counted it, so header.seq
+  // goes on as before.
   EXPECT_EQ(publication->getSequence() - seq0, 50u);
-  std::printf("[lockstep_topic] active, in-process only: %zu of 50 handed over (same object), plain roscpp "
-              "subscriber %zu, seq +%u\n", got.msgs.size(), plain_got.msgs.size(), publication->getSequence() - seq0);
+  EXPECT_EQ(LockstepTopics::foreignSubscribers("/lt/solo"), 0u);
+  std::printf("[lockstep_topic] active, in-process only: %zu of 50 handed over (same object), seq +%u\n",
+              got.msgs.size(), publication->getSequence() - seq0);
+
+  // A plain ros::Subscriber in this process (a user's nodelet in the simulator's manager): the
+  // topic goes through roscpp while it is there, so it gets every message, and the
+  // LockstepSubscriber still gets each once (roscpp's own copy, the same object).
+  Received plain_got;
+  ros::Subscriber plain = nh_.subscribe<Msg>(
+      "/lt/solo", 10, boost::function<void(const ros::MessageEvent<Msg const>&)>(boost::ref(plain_got)));
+  got = Received();
+  sent.clear();
+  seq0 = publication->getSequence();
+  for (int k = 0; k < 50; ++k) {
+    sent.push_back(makeMsg(100 + k));
+    pub.publish(sent.back());
+    q_.callAvailable();
+  }
+  settle(q_);
+  EXPECT_EQ(LockstepTopics::foreignSubscribers("/lt/solo"), 1u) << "the plain subscriber was not counted";
+  ASSERT_EQ(plain_got.msgs.size(), 50u) << "the plain in-process subscriber must get every message";
+  ASSERT_EQ(got.msgs.size(), 50u) << "the LockstepSubscriber: each once";
+  for (int k = 0; k < 50; ++k) {
+    EXPECT_EQ(plain_got.msgs[k].get(), sent[k].get());
+    EXPECT_EQ(got.msgs[k].get(), sent[k].get());
+  }
+  EXPECT_EQ(publication->getSequence() - seq0, 50u);
+  std::printf("[lockstep_topic] active, a plain in-process subscriber: it got %zu of 50, the LockstepSubscriber "
+              "%zu of 50 (hand-over off for the topic)\n", plain_got.msgs.size(), got.msgs.size());
+
+  // It goes: the hand-over is back on at the next message.
+  plain.shutdown();
+  got = Received();
+  pub.publish(makeMsg(200));
+  settle(q_);
+  EXPECT_EQ(LockstepTopics::foreignSubscribers("/lt/solo"), 0u);
+  ASSERT_EQ(got.msgs.size(), 1u);
+  EXPECT_EQ(got.msgs[0]->point.x, 200);
 
   // Inactive (threads executor, or no simulator): plain roscpp for everyone.
   LockstepTopics::setActive(false);
+  plain_got = Received();
+  plain = nh_.subscribe<Msg>("/lt/solo", 10, boost::function<void(const ros::MessageEvent<Msg const>&)>(boost::ref(plain_got)));
   got = Received();
   for (int k = 0; k < 20; ++k) {
     pub.publish(makeMsg(k));
@@ -104,6 +143,72 @@ TEST_F(LockstepTopicTest, HandsOverTheSameObjectOnceWhileActive) {
   settle(q_);
   EXPECT_EQ(got.msgs.size(), 20u);
   EXPECT_EQ(plain_got.msgs.size(), 20u);
+}
+
+TEST_F(LockstepTopicTest, RefusesTypedQueuesDeeperThanTheRing) {
+  auto cb = boost::function<void(const ros::MessageEvent<Msg const>&)>([](const ros::MessageEvent<Msg const>&) {});
+  for (uint32_t depth : {LockstepTopics::kRing + 1, 0u}) {
+    try {
+      LockstepSubscriber::subscribe<Msg>(nh_, "/lt/deep", depth, cb);
+      ADD_FAILURE() << "queue_size " << depth << " accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      std::printf("[lockstep_topic] queue_size %u refused: %s\n", depth, e.what());
+      EXPECT_NE(what.find("/lt/deep"), std::string::npos) << what;
+      EXPECT_NE(what.find("queue_size " + std::to_string(depth)), std::string::npos) << what;
+      EXPECT_NE(what.find(std::to_string(LockstepTopics::kRing)), std::string::npos) << what;
+    }
+  }
+  // The ring's depth itself is fine, and so is any depth for a converting subscriber (a new
+  // object per message, roscpp's copy recognised by its stamp): the recorder queues 10000.
+  EXPECT_TRUE(LockstepSubscriber::subscribe<Msg>(nh_, "/lt/deep", LockstepTopics::kRing, cb));
+  EXPECT_TRUE(LockstepSubscriber::subscribe<AnyStamped>(
+      nh_, "/lt/deep", 10000, boost::function<void(const ros::MessageEvent<AnyStamped const>&)>(
+                                  [](const ros::MessageEvent<AnyStamped const>&) {})));
+}
+
+TEST_F(LockstepTopicTest, RingClearedOnReleaseAndOnATimeJump) {
+  // A stamp-only subscriber (the simulator's answers) recognises roscpp's copy of a message handed
+  // over directly by its stamp. A stale ring would swallow new messages that carry an old stamp.
+  LockstepPublisher<Msg> pub(nh_, "/lt/ring", 10);
+  std::vector<ros::Time> stamps;
+  auto any = LockstepSubscriber::subscribe<AnyStamped>(
+      nh_, "/lt/ring", 100, boost::function<void(const ros::MessageEvent<AnyStamped const>&)>(
+                                [&](const ros::MessageEvent<AnyStamped const>& e) { stamps.push_back(e.getConstMessage()->stamp); }));
+  ASSERT_TRUE(spinUntil(q_, [&] { return pub.getNumSubscribers() == 1; }));
+  InlineExecutor& ex = InlineExecutor::instance();
+  ASSERT_TRUE(ex.claim("lockstep_topic_test"));
+  for (int k = 0; k < 5; ++k) pub.publish(makeMsg(k));
+  settle(q_);
+  ASSERT_EQ(stamps.size(), 5u) << "handed over";
+  // The run ends; the next one (threads: roscpp alone) restarts the clock.
+  ex.release();
+  stamps.clear();
+  for (int k = 0; k < 5; ++k) pub.publish(makeMsg(k));
+  ASSERT_TRUE(spinUntil(q_, [&] { return stamps.size() >= 5; })) << "after release: " << stamps.size() << " of 5";
+  settle(q_);
+  EXPECT_EQ(stamps.size(), 5u);
+
+  // Inline again: hand over t_0..t_4, then a plain subscriber appears (roscpp alone for the topic)
+  // and the clock restarts: roscpp's copies of the new t_0..t_4 must reach the subscriber.
+  ASSERT_TRUE(ex.claim("lockstep_topic_test"));
+  stamps.clear();
+  for (int k = 0; k < 5; ++k) pub.publish(makeMsg(k));
+  settle(q_);
+  ASSERT_EQ(stamps.size(), 5u);
+  size_t plain_count = 0;
+  ros::Subscriber plain = nh_.subscribe<Msg>("/lt/ring", 10, boost::function<void(const boost::shared_ptr<Msg const>&)>(
+                                                                 [&](const boost::shared_ptr<Msg const>&) { ++plain_count; }));
+  stamps.clear();
+  for (int k = 0; k < 5; ++k) pub.publish(makeMsg(k));
+  ASSERT_TRUE(spinUntil(q_, [&] { return stamps.size() >= 5 && plain_count >= 5; }))
+      << "after a time jump: " << stamps.size() << " of 5 (plain subscriber " << plain_count << ")";
+  settle(q_);
+  EXPECT_EQ(stamps.size(), 5u);
+  EXPECT_EQ(plain_count, 5u);
+  ex.release();
+  std::printf("[lockstep_topic] ring cleared: after release 5 of 5 old stamps delivered through roscpp, after a "
+              "time jump 5 of 5\n");
 }
 
 TEST_F(LockstepTopicTest, OutsideSubscriberGetsEveryMessageOnce) {
