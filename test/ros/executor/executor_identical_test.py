@@ -30,6 +30,9 @@ PKG = "aerial_phri"
 NS = "/hex"
 LOOP_TOPICS = ["motor_speed/command", "reference/nominal", "reference", "wrench/estimate", "wrench/estimate/untared",
                "wrench/true"]
+# The participants' answers the simulator awaits (controller, trajectory, admittance, observer): one
+# for every state t_0 .. t_N in each run, whichever executor ran them.
+ANSWER_TOPICS = ["motor_speed/command", "reference/nominal", "reference", "wrench/estimate"]
 
 
 def fly(executor, tmp, stop_after):
@@ -144,6 +147,18 @@ class ExecutorIdentical(unittest.TestCase):
             # may come a moment later, and it answers no further state): compare every answer to
             # t_0 .. t_{N-1}, and t_N's where both bags have it.
             last = expected[-1]
+            # Each run on its own first: an answer missing or recorded twice in both runs would
+            # still compare equal (issue 20: the recorder once missed the first answer under load).
+            for executor in ("inline", "threads"):
+                for t in LOOP_TOPICS:
+                    st = stamps_of(runs[executor][0], NS + "/" + t)
+                    twice = sorted(x for x in set(st) if st.count(x) > 1)
+                    self.assertEqual(twice, [], "%s: %s recorded twice at stamps (ns) %s" % (executor, t, twice[:10]))
+                    if t in ANSWER_TOPICS:
+                        got = [x for x in st if x != last]
+                        missing = sorted(set(expected[:-1]) - set(got))
+                        self.assertEqual(got, expected[:-1], "%s: %s answers not t_0 .. t_N-1 once each, in order "
+                                         "(missing stamps (ns): %s)" % (executor, t, missing[:10]))
             for t in LOOP_TOPICS:
                 ta, tb = a.get(NS + "/" + t, []), b.get(NS + "/" + t, [])
                 sa, sb = stamps_of(runs["inline"][0], NS + "/" + t), stamps_of(runs["threads"][0], NS + "/" + t)
