@@ -258,14 +258,19 @@ class LockstepSubscriber {
 
   uint32_t getNumPublishers() const { return impl_ ? impl_->sub.getNumPublishers() : 0; }
   std::string getTopic() const { return impl_ ? impl_->sub.getTopic() : std::string(); }
-  void shutdown() { impl_.reset(); }
+  /// Ends the subscription for every copy (as ros::Subscriber::shutdown does).
+  void shutdown() {
+    if (impl_) impl_->close();
+    impl_.reset();
+  }
   explicit operator bool() const { return impl_ && static_cast<bool>(impl_->sub); }
 
  private:
   /// The sink and the roscpp subscription, shared by copies; the last copy takes both down.
   struct Impl {
     explicit Impl(std::shared_ptr<LockstepTopics::Channel> c) : channel(std::move(c)) {}
-    ~Impl() {
+    ~Impl() { close(); }
+    void close() {
       LockstepTopics::beginChange(*channel);
       sink.reset();  // first: no more direct deliveries, pending ones removed from the queue
       sub.shutdown();
