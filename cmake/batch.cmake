@@ -6,7 +6,6 @@ find_package(Threads REQUIRED)
 add_library(aerial_phri_batch_lib STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_scenario.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/lockstep_participants.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/push_trial.cpp)
 set_property(TARGET aerial_phri_batch_lib PROPERTY INCLUDE_DIRECTORIES "")
 target_include_directories(aerial_phri_batch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch)

@@ -343,7 +343,7 @@ void bindBatch(py::module_& m) {
       .def_property_readonly("period_s", [](const PyScenario& s) { return 1e-9 * s.scenario().period_ns; })
       .def_property_readonly("n_rotors", [](const PyScenario& s) { return s.scenario().vehicle.n(); })
       .def_property_readonly("admittance_stiffness", [](const PyScenario& s) {
-        Eigen::Matrix<double, 6, 1> k = s.scenario().admittance.stiffness;
+        Eigen::Matrix<double, 6, 1> k = s.scenario().admittance.params.stiffness;
         return std::vector<double>(k.data(), k.data() + 6);
       })
       .def_property_readonly("push_count", [](const PyScenario& s) { return s.scenario().pushes.size(); });

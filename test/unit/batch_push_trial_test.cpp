@@ -150,8 +150,8 @@ TEST(BatchScenario, OverridesReachTheSettingsAndUnknownKeysAreRefused) {
   o.overrides["observer/momentum/gain"] = "[11, 12, 13, 14, 15, 16]";
   o.overrides["controller/descent_speed"] = "0.4";
   const Scenario s = loadScenario(o);
-  EXPECT_DOUBLE_EQ(s.admittance.stiffness(1), 21.0);
-  EXPECT_DOUBLE_EQ(s.observer.momentum_gain(5), 16.0);
+  EXPECT_DOUBLE_EQ(s.admittance.params.stiffness(1), 21.0);
+  EXPECT_DOUBLE_EQ(s.observer.params.momentum_gain(5), 16.0);
   EXPECT_DOUBLE_EQ(s.controller.descent_speed, 0.4);
   for (const char* bad : {"admittance/stifness", "controller/no_such_key", "observer2/x", "admittance"}) {
     ScenarioOptions b = o;

@@ -2,8 +2,9 @@
 /**
  * @file participant_event_log.h
  * @brief A node's log of its core participant's events (aerial_phri/lockstep/participant_events.h):
- *        info / warn / error as ROS_INFO / WARN / ERROR, the throttled ones at most once per
- *        period of wall time per key (log_throttle.h: the first always prints).
+ *        info / warn / error as ROS_INFO / WARN / ERROR ("<prefix>: <text>" when a prefix is set),
+ *        the throttled ones at most once per period of wall time per key (log_throttle.h: the
+ *        first always prints), a key's period settable (setPeriod).
  */
 #include <map>
 #include <memory>
@@ -20,13 +21,18 @@ namespace aerial_phri {
 class ParticipantEventLog {
  public:
   explicit ParticipantEventLog(double period_s = 1.0) : period_s_(period_s) {}
+  /// Put before every message ("admittance /hex"), e.g. the node and its vehicle.
+  void setPrefix(std::string prefix) { prefix_ = std::move(prefix); }
+  /// The throttle period of one key, s of wall time (others: the constructor's).
+  void setPeriod(const std::string& key, double period_s) { periods_[key] = period_s; }
   /// Logs and clears everything in `events`.
   void drain(lockstep::ParticipantEvents& events) {
     if (events.empty()) return;
     for (const lockstep::ParticipantEvent& e : events.take()) {
       uint64_t suppressed = 0;
-      if (e.throttle && !throttle(e.key).allow(period_s_, &suppressed)) continue;
-      const char* text = e.text.c_str();
+      if (e.throttle && !throttle(e.key).allow(period(e.key), &suppressed)) continue;
+      const std::string line = prefix_.empty() ? e.text : prefix_ + ": " + e.text;
+      const char* text = line.c_str();
       switch (e.level) {
         case lockstep::ParticipantEvent::Level::kInfo:
           if (suppressed) ROS_INFO("(%lu similar messages suppressed)", static_cast<unsigned long>(suppressed));
@@ -51,7 +57,13 @@ class ParticipantEventLog {
     if (!t) t.reset(new LogThrottle());
     return *t;
   }
+  double period(const std::string& key) const {
+    auto it = periods_.find(key);
+    return it == periods_.end() ? period_s_ : it->second;
+  }
   double period_s_;
+  std::string prefix_;
+  std::map<std::string, double> periods_;
   std::mutex mutex_;
   std::map<std::string, std::unique_ptr<LogThrottle>> throttles_;
 };

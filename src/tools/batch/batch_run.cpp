@@ -12,12 +12,13 @@
 
 #include <ode/ode.h>
 
+#include "aerial_phri/lockstep/admittance_participant.h"
 #include "aerial_phri/lockstep/controller_participant.h"
+#include "aerial_phri/lockstep/observer_participant.h"
 #include "aerial_phri/lockstep/trajectory_participant.h"
 #include "aerial_phri/lockstep/virtual_environment_participant.h"
 #include "aerial_phri/sim/ode_world.h"
 #include "aerial_phri/sim/rotor_command_queue.h"
-#include "lockstep_participants.h"
 #include "message_emulation.h"
 
 namespace aerial_phri {
@@ -97,23 +98,24 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   // The controller is the node's own class (it scales the URDF model by the settings itself).
   lockstep::ControllerParticipant controller(sc.vehicle, sc.gains, sc.controller);
   lockstep::TrajectoryParticipant trajectory(sc.timeline, sc.trajectory.time_jump_tolerance);
-  std::unique_ptr<LockstepObserver> observer;
-  if (sc.use_observer) observer.reset(new LockstepObserver(sc.model, sc.observer, sc.observer_stale_timeout));
-  std::unique_ptr<LockstepAdmittance> admittance;
-  if (o.admittance) admittance.reset(new LockstepAdmittance(sc.admittance, sc.admittance_settings));
+  // The observer and the admittance: the nodes' own core participants (aerial_phri/lockstep/).
+  std::unique_ptr<lockstep::ObserverParticipant> observer;
+  if (sc.use_observer) observer.reset(new lockstep::ObserverParticipant(sc.vehicle, sc.observer));
+  std::unique_ptr<lockstep::AdmittanceParticipant> admittance;
+  if (o.admittance) admittance.reset(new lockstep::AdmittanceParticipant(sc.admittance));
   std::unique_ptr<lockstep::VirtualEnvironmentParticipant> environment;
   if (sc.use_virtual_environment) environment.reset(new lockstep::VirtualEnvironmentParticipant(sc.virtual_environment));
   if (o.start_hovering) controller.armAtStart();
   // The controller's mode as controller/state carries it (its start-up state, latched, before
   // any state; then each change, stamped with the state it stepped on last: see below).
   if (admittance) admittance->controllerMode(std::numeric_limits<int64_t>::min(), controller.mode());
-  const bool acceleration = sc.use_observer && sc.observer.mode == "acceleration";
   bool tare_requested = o.tare_at < 0.0;
 
   const int64_t n_states = std::llround(o.duration * 1e9 / static_cast<double>(sc.period_ns));
   read(world->state(0), &noise);  // waitForParticipants' buildState(): its draws are never published
   StateSample out;
   lockstep::TrajectoryAnswer trajectory_answer;
+  TrajectoryPoint last_reference;  // the admittance's last answer as read
   int64_t k = 0;
   for (;; ++k) {
     if (timing) t_a = Clock::now();
@@ -143,8 +145,8 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     if (observer) {
       if (!tare_requested && t >= std::llround(o.tare_at * 1e9)) {
         // The `tare` service, called before this state is answered; refused unless steady.
-        const std::string refused = observer->requestTare();
-        if (!refused.empty()) std::fprintf(stderr, "batch: tare at t = %.3f s refused: %s\n", 1e-9 * t, refused.c_str());
+        const lockstep::ObserverParticipant::TareReply r = observer->requestTare();
+        if (!r.success) std::fprintf(stderr, "batch: %s\n", r.message.c_str());
         tare_requested = true;
       }
       ObserverMeasurement m;
@@ -153,10 +155,22 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
       m.v_B = v_B;
       m.omega_B = x.omega_B;
       m.rotor_speeds = s.x.rotor_speeds;  // motor_speed/measured (no noise)
-      if (acceleration) m.specific_force_B = out.odometry.specific_force_B;  // imu (its gyro = odometry's rate)
-      out.estimate_B = observer->answer(t, m, &out.tared, &out.estimate_untared_B);
+      m.specific_force_B = out.odometry.specific_force_B;  // imu (acceleration mode; its gyro = odometry's rate)
+      const lockstep::ObserverParticipant::Answer a = observer->answer(t, m);
+      observer->events().take();  // what the node logs; a batch run reports its own figures
+      out.estimate_B = a.estimate;
+      out.estimate_untared_B = a.untared;
+      out.tared = a.tared;
     }
-    out.reference = admittance ? admittance->answer(t, x.p_W, x.R_W_B) : out.nominal;
+    if (admittance) {
+      // As the reader of `reference` gets it (message round trip); a point it would reject: the
+      // last one read again.
+      if (!referenceRoundTrip(admittance->answer(t, x.p_W, x.R_W_B), &out.reference)) out.reference = last_reference;
+      admittance->events().take();
+      last_reference = out.reference;
+    } else {
+      out.reference = out.nominal;
+    }
     if (environment) {  // virtual_environment_server.cpp onOdometry: the odometry as read
       lockstep::HandleState hs;
       hs.p_W = x.p_W;

@@ -2,7 +2,7 @@
 /**
  * @file batch_run.h
  * @brief One lockstep run of a Scenario without ROS: the ODE world, sensor noise and delayed rotor
- *        commands as multirotor_sim runs them, and the participants of lockstep_participants.h.
+ *        commands as multirotor_sim runs them, and the nodes' own core participants (aerial_phri/lockstep/).
  *
  * Order per control period (multirotor_sim.cpp run(), stepPeriod()):
  *  1. the state of t_k is built: the true state read, sensor noise drawn (always, in a fixed

@@ -117,6 +117,14 @@ Leaves leaves(const std::string& path, const std::string& node, const ScenarioOp
   return l;
 }
 
+// What a launch file sets with <param> after loading the node's YAML (flight.launch): set over
+// the file, unless the scenario overrides the same key (ScenarioOptions::overrides win, as a
+// sweep's sampled value would).
+template <class T>
+void launchParam(Leaves* l, const ScenarioOptions& o, const std::string& key, const T& value) {
+  if (!o.overrides.count(l->node + "/" + key)) l->src.set(key, value);
+}
+
 
 }  // namespace
 
@@ -199,48 +207,41 @@ Scenario loadScenario(const ScenarioOptions& o) {
   s.controller = lockstep::readControllerSettings(c.src);
   c.checkOverridesRead();
 
-  // --- observer: config/<vehicle>_observer.yaml ------------------------------------------------
+  // --- observer: config/<vehicle>_observer.yaml, read by the node's own reader ------------------
   s.use_observer = o.observer != "none";
   if (s.use_observer) {
     if (o.observer != "momentum" && o.observer != "acceleration")
       fail("observer must be momentum, acceleration or none, got `" + o.observer + "`");
-    const Leaves b = leaves(cfg + o.vehicle + "_observer.yaml", "observer", o);
-    WrenchObserverParams& p = s.observer;
-    p.mode = o.observer;
-    p.momentum_gain = b.vec6("momentum/gain", p.momentum_gain);
-    p.acceleration_cutoff_hz = b.vec6("acceleration/cutoff_hz", p.acceleration_cutoff_hz);
-    p.tare.automatic = b.flag("tare/automatic", p.tare.automatic);
-    p.tare.min_altitude = b.num("tare/min_altitude", p.tare.min_altitude);
-    p.tare.max_speed = b.num("tare/max_speed", p.tare.max_speed);
-    p.tare.max_rate = b.num("tare/max_rate", p.tare.max_rate);
-    p.tare.hold_time = b.num("tare/hold_time", p.tare.hold_time);
-    p.tare.window = b.num("tare/window", p.tare.window);
-    p.tare.force_frame = b.str("tare/force_frame", p.tare.force_frame);
-    p.tare.residual_frame = b.str("tare/residual_frame", p.tare.residual_frame);
-    s.observer_stale_timeout = b.num("stale_timeout", s.observer_stale_timeout);
-    const std::string err = p.validate();
-    if (!err.empty()) fail(b.file + ": " + err);
+    Leaves b = leaves(cfg + o.vehicle + "_observer.yaml", "observer", o);
+    // flight.launch's <param>s of the observer node: mode = $(arg observer), the model scale of
+    // push_interaction.launch's model_scale (the controller's model).
+    launchParam(&b, o, "mode", o.observer);
+    launchParam(&b, o, "model_mass_scale", o.model_scale);
+    launchParam(&b, o, "model_inertia_scale", o.model_scale);
+    try {
+      s.observer = lockstep::readObserverSettings(b.src);
+    } catch (const std::runtime_error& e) {
+      fail(e.what());
+    }
     b.checkOverridesRead();
   }
 
-  // --- admittance: config/<vehicle>_admittance.yaml ------------------------------------------------
+  // --- admittance: config/<vehicle>_admittance.yaml, read by the node's own reader ----------------
   if (o.admittance) {
-    const Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml", "admittance", o);
-    std::map<std::string, std::vector<double>> values;
-    for (const char* key : {"mass", "stiffness", "damping", "damping_ratio", "force_deadband", "torque_deadband",
-                            "max_displacement", "max_velocity", "max_force", "max_torque"})
-      if (a.has(key)) values[key] = a.nums(key);
-    std::string err = s.admittance.fromMap(values);
-    if (err.empty()) err = s.admittance.validate();
-    if (!err.empty()) fail(a.file + ": " + err);
-    s.admittance.shape_roll_pitch = analyzeControllability(s.vehicle).fully_actuated;
-    AdmittanceSettings& as = s.admittance_settings;
-    as.compliant = o.compliant;  // flight.launch: <param name="compliant" value="$(arg compliant)"/>
-    as.engage_after = o.start_hovering ? 0.0 : a.num("engage_after", 0.0);
-    as.estimate_timeout = a.num("estimate_timeout", 0.05);
-    as.wait_for_tare = s.use_observer;  // flight.launch: wait_for_tare = use_observer
-    as.airborne_height = a.num("airborne_height", as.airborne_height);
-    as.ground_height = a.num("ground_height", as.ground_height);
+    Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml", "admittance", o);
+    // flight.launch's <param>s of the admittance node: compliant = $(arg compliant), wait_for_tare
+    // = $(arg use_observer), require_controller_state true; a run that starts hovering engages after
+    // the observer's tare only (engage_after 0: no take-off to wait for).
+    launchParam(&a, o, "compliant", o.compliant);
+    launchParam(&a, o, "wait_for_tare", s.use_observer);
+    launchParam(&a, o, "require_controller_state", true);
+    if (o.start_hovering) launchParam(&a, o, "engage_after", 0.0);
+    try {
+      s.admittance = lockstep::readAdmittanceSettings(a.src);
+    } catch (const std::runtime_error& e) {
+      fail(e.what());
+    }
+    s.admittance.params.shape_roll_pitch = analyzeControllability(s.vehicle).fully_actuated;  // the node's URDF rule
     a.checkOverridesRead();
   }
 

@@ -21,9 +21,9 @@
 #include <Eigen/Core>
 
 #include "aerial_phri/control/controller_gains.h"
-#include "aerial_phri/estimation/wrench_observer_params.h"
-#include "aerial_phri/interaction/admittance_params.h"
+#include "aerial_phri/lockstep/admittance_settings.h"
 #include "aerial_phri/lockstep/controller_settings.h"
+#include "aerial_phri/lockstep/observer_settings.h"
 #include "aerial_phri/lockstep/trajectory_settings.h"
 #include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
@@ -31,7 +31,6 @@
 #include "aerial_phri/sim/push_schedule.h"
 #include "aerial_phri/sim/world_params.h"
 #include "aerial_phri/trajectory/timeline.h"
-#include "lockstep_participants.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -98,10 +97,10 @@ struct Scenario {
   lockstep::TrajectorySettings trajectory;
   Timeline timeline;                     ///< as the player plays it: loaded (or the hold), fitted to the envelope
   bool use_observer = true;
-  WrenchObserverParams observer;
-  double observer_stale_timeout = 0.05;
-  AdmittanceParams admittance;
-  AdmittanceSettings admittance_settings;
+  /// The observer's and the admittance's settings, read by the nodes' own readers
+  /// (readObserverSettings, readAdmittanceSettings) with the launch files' overrides.
+  lockstep::ObserverSettings observer;
+  lockstep::AdmittanceSettings admittance;
   bool use_virtual_environment = false;  ///< options.haptic_environment not empty
   /// The virtual_environment node's settings as haptic.launch gives them (its YAML + handle_point).
   lockstep::VirtualEnvironmentSettings virtual_environment;

@@ -70,7 +70,7 @@ TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run
   const double period = 1e-9 * static_cast<double>(sc.period_ns);
   const double t_release = r.push_start + r.push_duration;
   // Compliant steady state along F: F^T K^-1 F / |F| (translation stiffness of the admittance).
-  const Eigen::Vector3d K = sc.admittance.stiffness.head<3>();
+  const Eigen::Vector3d K = sc.admittance.params.stiffness.head<3>();
   r.f_over_k = o.admittance ? (F_W.array().square() / K.array()).sum() / r.force : 0.0;
 
   double settle_sum = 0.0, est_sq = 0.0, last_outside = -1.0;
