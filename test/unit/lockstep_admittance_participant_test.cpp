@@ -161,6 +161,14 @@ TEST(AdmittanceParticipant, BadInputsAreRefusedNamed) {
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].key, "nominal");
   EXPECT_NE(ev[0].text.find("absurd; keeping the last one"), std::string::npos) << ev[0].text;
+  // An estimate above admittance/max_force (50 N) is zero where it is used.
+  l.step(Eigen::Vector3d(60.0, 0, 0));  // answers t_k, delivers the estimate of t_k
+  l.adm.answer(l.t, l.nominal.p_W, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(l.adm.admittance().appliedForce_W().norm(), 0.0);
+  ev = l.adm.events().take();
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev[0].key, "estimate_absurd");
+  EXPECT_NE(ev[0].text.find("admittance/max_force 50 N"), std::string::npos) << ev[0].text;
   // A non-finite estimate and one in a foreign frame count as zero, named.
   BodyWrench nan;
   nan.force_B.y() = std::nan("");
@@ -172,17 +180,6 @@ TEST(AdmittanceParticipant, BadInputsAreRefusedNamed) {
   ASSERT_EQ(ev.size(), 2u);
   EXPECT_NE(ev[0].text.find("wrench/estimate.wrench.force.y is not finite"), std::string::npos) << ev[0].text;
   EXPECT_NE(ev[1].text.find("`world` is not the body frame"), std::string::npos) << ev[1].text;
-  // An estimate above admittance/max_force (50 N) is zero where it is used.
-  w.force_B.x() = 60.0;
-  l.adm.nominal(l.t, l.nominal);
-  l.adm.estimate(l.t, w, "hex/base_link");
-  l.t += kPeriodNs;
-  l.adm.answer(l.t, l.nominal.p_W, Eigen::Matrix3d::Identity());
-  EXPECT_EQ(l.adm.admittance().appliedForce_W().norm(), 0.0);
-  ev = l.adm.events().take();
-  ASSERT_FALSE(ev.empty());
-  EXPECT_EQ(ev[0].key, "estimate_absurd");
-  EXPECT_NE(ev[0].text.find("admittance/max_force 50 N"), std::string::npos) << ev[0].text;
 }
 
 TEST(AdmittanceParticipant, LiveChangesApplyAtTheirPeriodBoundary) {

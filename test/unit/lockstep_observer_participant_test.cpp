@@ -87,10 +87,11 @@ TEST(ObserverParticipant, ConstantPushIsEstimatedAlongTheFirstOrderResponse) {
   }
   const double final_fx = obs.observer().wrench().force_B.x();
   std::printf("  1 N push: %.4f N after tau (1 - 1/e = 0.632), %.4f N after 5 tau (0.993); worst deviation from "
-              "1 - e^{-Kt}: %.5f N\n", at_tau, final_fx, worst);
-  // Then it follows 1 - e^{-Kt} (measured worst deviation 1e-3 N, margin x5), 63 % after tau and
-  // > 99 % after 5 tau (the issue: within x % after the time constant).
-  EXPECT_LT(worst, 0.005);
+              "1 - e^{-Kt}: %.1e N\n", at_tau, final_fx, worst);
+  // Then it follows 1 - e^{-Kt} (the momentum residual is exactly that first-order filter on the
+  // same model: measured worst deviation 1e-13 N; bound 1e-6 N), 63 % after tau and > 99 %
+  // after 5 tau (the issue: within x % after the time constant).
+  EXPECT_LT(worst, 1e-6);
   EXPECT_NEAR(at_tau, 1.0 - std::exp(-1.0), 0.01);
   EXPECT_GT(final_fx, 0.985);
   EXPECT_LT(final_fx, 1.005);
@@ -182,11 +183,14 @@ TEST(ObserverParticipant, StoppedStreamIsWaitedForHeldThenZeroAndRestartsWithout
   plant.period();
   ++k;
   // and beyond stale_timeout the estimate is zero, the stale stream named with its age.
-  int zero_from = -1;
-  for (int j = 0; j < 40; ++j, ++k) {
+  int held = 1;
+  for (int j = 0; j < 60; ++j, ++k) {
     obs.odometry(k * kPeriodNs, plant.measure());
     ASSERT_TRUE(obs.resolve(true, &a));
-    if (zero_from < 0 && a.estimate.force_B.norm() == 0.0) zero_from = j + 1;
+    if (a.estimate.force_B.norm() > 0.0) {
+      ASSERT_EQ(held, j + 1) << "an estimate after a zero one";
+      ++held;
+    }
     plant.period();
   }
   std::vector<ParticipantEvent> ev = obs.events().take();
@@ -194,14 +198,17 @@ TEST(ObserverParticipant, StoppedStreamIsWaitedForHeldThenZeroAndRestartsWithout
   EXPECT_EQ(ev.front().key, "stale");
   EXPECT_NE(ev.front().text.find("motor_speed/measured stale: newest sample"), std::string::npos) << ev.front().text;
   std::printf("  stream stopped: held for %d periods (stale_timeout %.3f s = %d periods), then zero: %s\n",
-              zero_from - 1, s.stale_timeout, static_cast<int>(std::lround(s.stale_timeout / kDt)),
-              ev.front().text.c_str());
-  EXPECT_EQ(zero_from - 1, static_cast<int>(std::lround(s.stale_timeout / kDt)));
-  // When the stream returns, the estimator restarts holding its residual: no transient.
+              held, s.stale_timeout, static_cast<int>(std::lround(s.stale_timeout / kDt)), ev.front().text.c_str());
+  // (a sample exactly stale_timeout old is still held: 25 periods of 2 ms)
+  EXPECT_EQ(held, static_cast<int>(std::lround(s.stale_timeout / kDt)));
+  // When the stream returns after a gap > stale_timeout (35 periods without an update), the
+  // estimator restarts holding its residual: no transient.
   a = obs.answer(k * kPeriodNs, plant.measure());
   ev = obs.events().take();
   ASSERT_FALSE(ev.empty());
   EXPECT_EQ(ev.front().key, "restart");
+  std::printf("  restart: %s; estimate %.4f N (before the gap %.4f N)\n", ev.front().text.c_str(),
+              a.estimate.force_B.y(), before);
   EXPECT_NEAR(a.estimate.force_B.y(), before, 0.02);
 }
 
