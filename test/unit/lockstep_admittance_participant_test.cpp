@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "aerial_phri/common/yaml_param_source.h"
+#include "recording_param_source.h"
 #include "aerial_phri/lockstep/admittance_participant.h"
 #include "aerial_phri/lockstep/input_limits.h"
 
@@ -230,6 +231,18 @@ TEST(AdmittanceSettings, ReaderNamesTheKey) {
   EXPECT_EQ(s.estimate_wait, 0.25);
   EXPECT_EQ(s.params.stiffness(0), 30.0);
   EXPECT_TRUE(src.unreadOverrides().empty());
+}
+
+// One reader for the node and the batch runner: every key of every shipped file is one it reads
+// (the node and the runner cannot disagree on a key or a default: there is no second copy).
+TEST(AdmittanceSettings, EveryShippedKeyIsRead) {
+  for (const char* vehicle : {"hexarotor_tilted", "octorotor_tilted", "crazyflie_plus", "crazyflie_x"}) {
+    YamlParamSource src;
+    src.load(std::string(AERIAL_PHRI_SOURCE_DIR) + "/config/" + vehicle + "_admittance.yaml");
+    test::RecordingParamSource rec(src);
+    EXPECT_NO_THROW(readAdmittanceSettings(rec)) << vehicle;
+    for (const std::string& k : rec.unasked()) ADD_FAILURE() << vehicle << "_admittance.yaml: `" << k << "` is read by no one";
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "aerial_phri/common/yaml_param_source.h"
+#include "recording_param_source.h"
 #include "aerial_phri/dynamics/rk4_integrator.h"
 #include "aerial_phri/lockstep/observer_participant.h"
 #include "aerial_phri/model/allocation_matrix.h"
@@ -262,6 +263,19 @@ TEST(ObserverSettings, ReaderNamesTheKey) {
   EXPECT_NE(message("tare/force_frame", "up").find("`tare/force_frame` must be `world` or `body`"),
             std::string::npos);
   EXPECT_NE(message("tare/automatic", "3.5").find("tare/automatic"), std::string::npos);
+}
+
+// One reader for the node and the batch runner: every key of every shipped file is one it reads
+// (the node and the runner cannot disagree on a key or a default: there is no second copy).
+TEST(ObserverSettings, EveryShippedKeyIsRead) {
+  for (const char* vehicle : {"hexarotor_tilted", "octorotor_tilted", "crazyflie_plus", "crazyflie_x"}) {
+    YamlParamSource src;
+    src.load(std::string(AERIAL_PHRI_SOURCE_DIR) + "/config/" + vehicle + "_observer.yaml");
+    src.set("mode", std::string("momentum"));
+    test::RecordingParamSource rec(src);
+    EXPECT_NO_THROW(readObserverSettings(rec)) << vehicle;
+    for (const std::string& k : rec.unasked()) ADD_FAILURE() << vehicle << "_observer.yaml: `" << k << "` is read by no one";
+  }
 }
 
 }  // namespace

@@ -8,8 +8,9 @@
  *
  * Why: on the ground the observer reads the ground reaction (28.7 N on the hexarotor) as a push;
  * shaping it saturated the reference at nominal + 0.3 m and the next take-off overshot to
- * 1.243 m. The rule is written once here; the admittance node (src/nodes/admittance/admittance_shaper.cpp)
- * and the batch runner (src/tools/batch/lockstep_participants.cpp) both call it.
+ * 1.243 m. The rule is written once here; the core admittance participant
+ * (src/core/lockstep/admittance_participant.cpp), which the admittance node and the batch
+ * runner both run, calls it.
  *
  * Inputs, for the answer to state t_k (lockstep: each from what is known before t_k):
  *  - the controller's mode: the newest `controller/state` stamped before t_k (kNone: none came);
