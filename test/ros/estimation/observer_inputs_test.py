@@ -180,13 +180,13 @@ class ObserverInputs(unittest.TestCase):
     def test_invalid_parameters_are_named(self):
         for ns, params, name in (
                 ("/bad_gain", {"momentum": {"gain": [5.0, 5.0, -1.0, 10.0, 10.0, 10.0]}}, "`momentum/gain[2]`"),
-                ("/bad_length", {"momentum": {"gain": [5.0, 5.0]}}, "/bad_length/observer/momentum/gain"),
+                ("/bad_length", {"momentum": {"gain": [5.0, 5.0]}}, "/bad_length/observer: `momentum/gain` must be a list of 6 numbers"),
                 ("/bad_mode", {"mode": "kalman"}, "`mode`"),
                 ("/bad_frame", {"tare": {"force_frame": "map"}}, "`tare/force_frame`"),
                 ("/bad_share", {"tare": {"min_thrust_share": 2.0}}, "`tare/min_thrust_share`"),
                 ("/bad_change", {"tare": {"max_change_force": 0.0}}, "`tare/max_change_force`"),
-                ("/bad_scale", {"model_mass_scale": 0.0}, "/bad_scale/observer/model_mass_scale"),
-                ("/bad_stale", {"stale_timeout": -1.0}, "/bad_stale/observer/stale_timeout")):
+                ("/bad_scale", {"model_mass_scale": 0.0}, "`model_mass_scale` must be in (0, 10], got 0 (parameters under /bad_scale/observer)"),
+                ("/bad_stale", {"stale_timeout": -1.0}, "`stale_timeout` must be in (0, 10] s, got -1 (parameters under /bad_stale/observer)")):
             code, out = self.run_case(ns, params)
             self.assertEqual(code, 1, ns)
             self.assertIn(name, out, ns)
