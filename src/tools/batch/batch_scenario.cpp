@@ -117,12 +117,13 @@ Leaves leaves(const std::string& path, const std::string& node, const ScenarioOp
   return l;
 }
 
-// What a launch file sets with <param> after loading the node's YAML (flight.launch): set over
-// the file, unless the scenario overrides the same key (ScenarioOptions::overrides win, as a
-// sweep's sampled value would).
+// What a launch file sets with <param> (flight.launch): before its <rosparam load> the file's key
+// wins (after_yaml false), after it the <param> does; a scenario override of the key
+// (ScenarioOptions::overrides, as a sweep's sampled value) wins over both.
 template <class T>
-void launchParam(Leaves* l, const ScenarioOptions& o, const std::string& key, const T& value) {
-  if (!o.overrides.count(l->node + "/" + key)) l->src.set(key, value);
+void setLaunchParam(Leaves* l, const ScenarioOptions& o, const std::string& key, const T& value, bool after_yaml) {
+  if (o.overrides.count(l->node + "/" + key) || (!after_yaml && l->src.has(key))) return;
+  l->src.set(key, value);
 }
 
 
@@ -213,11 +214,11 @@ Scenario loadScenario(const ScenarioOptions& o) {
     if (o.observer != "momentum" && o.observer != "acceleration")
       fail("observer must be momentum, acceleration or none, got `" + o.observer + "`");
     Leaves b = leaves(cfg + o.vehicle + "_observer.yaml", "observer", o);
-    // flight.launch's <param>s of the observer node: mode = $(arg observer), the model scale of
-    // push_interaction.launch's model_scale (the controller's model).
-    launchParam(&b, o, "mode", o.observer);
-    launchParam(&b, o, "model_mass_scale", o.model_scale);
-    launchParam(&b, o, "model_inertia_scale", o.model_scale);
+    // flight.launch's <param>s of the observer node (before its YAML): mode = $(arg observer),
+    // the model scale of push_interaction.launch's model_scale (the controller's model).
+    setLaunchParam(&b, o, "mode", o.observer, false);
+    setLaunchParam(&b, o, "model_mass_scale", o.model_scale, false);
+    setLaunchParam(&b, o, "model_inertia_scale", o.model_scale, false);
     try {
       s.observer = lockstep::readObserverSettings(b.src);
     } catch (const std::runtime_error& e) {
@@ -229,13 +230,14 @@ Scenario loadScenario(const ScenarioOptions& o) {
   // --- admittance: config/<vehicle>_admittance.yaml, read by the node's own reader ----------------
   if (o.admittance) {
     Leaves a = leaves(cfg + o.vehicle + "_admittance.yaml", "admittance", o);
-    // flight.launch's <param>s of the admittance node: compliant = $(arg compliant), wait_for_tare
-    // = $(arg use_observer), require_controller_state true; a run that starts hovering engages after
-    // the observer's tare only (engage_after 0: no take-off to wait for).
-    launchParam(&a, o, "compliant", o.compliant);
-    launchParam(&a, o, "wait_for_tare", s.use_observer);
-    launchParam(&a, o, "require_controller_state", true);
-    if (o.start_hovering) launchParam(&a, o, "engage_after", 0.0);
+    // flight.launch's <param>s of the admittance node (after its YAML): compliant = $(arg
+    // compliant), wait_for_tare = $(arg use_observer), require_controller_state true; a run that
+    // starts hovering engages after the observer's tare only (engage_after 0: no take-off to wait
+    // for; the batch runner's own choice, no launch file has it).
+    setLaunchParam(&a, o, "compliant", o.compliant, true);
+    setLaunchParam(&a, o, "wait_for_tare", s.use_observer, true);
+    setLaunchParam(&a, o, "require_controller_state", true, true);
+    if (o.start_hovering) setLaunchParam(&a, o, "engage_after", 0.0, true);
     try {
       s.admittance = lockstep::readAdmittanceSettings(a.src);
     } catch (const std::runtime_error& e) {
