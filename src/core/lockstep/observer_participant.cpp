@@ -76,19 +76,23 @@ void ObserverParticipant::rotorSpeeds(int64_t stamp, const Eigen::VectorXd& omeg
   Sample s;
   s.stamp = stamp;
   const int n = observer_->estimator().model().n();
-  std::ostringstream why;
-  if (omega.size() != n) {
-    why << "angular_velocities has " << omega.size() << " entries, the vehicle has " << n << " rotors";
+  // The message checks of ros_conv::checkRotorSpeeds, the text built only for a bad sample.
+  s.valid = omega.size() == n && omega.allFinite() && (omega.array() >= 0.0).all();
+  if (s.valid) {
+    s.rotor_speeds = omega;
   } else {
-    for (int i = 0; i < n && why.tellp() == 0; ++i) {
-      if (!std::isfinite(omega(i))) why << "angular_velocities[" << i << "] is not finite";
-      else if (omega(i) < 0.0)
-        why << "angular_velocities[" << i << "] = " << omega(i) << " is negative (speeds are magnitudes, rad/s)";
+    std::ostringstream why;
+    if (omega.size() != n) {
+      why << "angular_velocities has " << omega.size() << " entries, the vehicle has " << n << " rotors";
+    } else {
+      for (int i = 0; i < n && why.tellp() == 0; ++i) {
+        if (!std::isfinite(omega(i))) why << "angular_velocities[" << i << "] is not finite";
+        else if (omega(i) < 0.0)
+          why << "angular_velocities[" << i << "] = " << omega(i) << " is negative (speeds are magnitudes, rad/s)";
+      }
     }
+    s.why = "motor_speed/measured." + why.str();
   }
-  s.valid = why.tellp() == 0;
-  if (s.valid) s.rotor_speeds = omega;
-  else s.why = "motor_speed/measured." + why.str();
   measured_.insert(s);
 }
 
