@@ -213,6 +213,28 @@ TEST(ObserverParticipant, StoppedStreamIsWaitedForHeldThenZeroAndRestartsWithout
   EXPECT_NEAR(a.estimate.force_B.y(), before, 0.02);
 }
 
+TEST(ObserverParticipant, BadRotorSpeedsZeroTheEstimateNamingTheField) {
+  const VehicleParams hex = test::loadVehicle("hexarotor_tilted");
+  ObserverParticipant obs(hex, shipped());
+  Plant plant(hex);
+  obs.answer(0, plant.measure());
+  // Given a negative rotor speed (a speed is a magnitude), the estimate of that state is zero
+  // (the untared one is the bias: none yet), with the field and the number named.
+  ObserverMeasurement m = plant.measure();
+  m.rotor_speeds(2) = -1.0;
+  const ObserverParticipant::Answer a = obs.answer(kPeriodNs, m);
+  EXPECT_EQ(a.estimate.force_B.norm(), 0.0);
+  const std::vector<ParticipantEvent> ev = obs.events().take();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].text, "motor_speed/measured.angular_velocities[2] = -1 is negative (speeds are magnitudes, rad/s) "
+                        "at t = 0.002 s; estimate zero");
+  // and a wrong count names both numbers.
+  m.rotor_speeds.resize(4);
+  obs.answer(2 * kPeriodNs, m);
+  EXPECT_NE(obs.events().take().at(0).text.find("angular_velocities has 4 entries, the vehicle has 6 rotors"),
+            std::string::npos);
+}
+
 TEST(ObserverParticipant, LiveGainChangeAppliesAtItsPeriodBoundaryOnly) {
   const VehicleParams hex = test::loadVehicle("hexarotor_tilted");
   auto run = [&](bool change) {
