@@ -35,7 +35,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   file(GLOB BATCH_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/batch/*.test)
-  list(FILTER BATCH_ROSTESTS EXCLUDE REGEX "settings_agree\\.test$")  # a gtest of its own, below
+  list(FILTER BATCH_ROSTESTS EXCLUDE REGEX "settings_agree(_interaction)?\\.test$")  # a gtest of its own, below
   foreach(batch_rostest ${BATCH_ROSTESTS})
     add_rostest(${batch_rostest} DEPENDENCIES aerial_phri_batch aerial_phri_recorder_nodelets
                 aerial_phri_control_nodelets aerial_phri_sim_nodelets aerial_phri_estimation_nodelets
@@ -58,4 +58,7 @@ if(CATKIN_ENABLE_TESTING AND TARGET aerial_phri_ros)
   target_link_libraries(settings_agree_test aerial_phri_batch_lib aerial_phri_ros ${catkin_LIBRARIES})
   add_dependencies(settings_agree_test aerial_phri_sim_nodelets aerial_phri_control_nodelets
                    aerial_phri_interaction_nodelets)
+  # The same gtest beside flight.launch's push_interaction scenario: the observer and the admittance.
+  add_rostest(test/ros/batch/settings_agree_interaction.test DEPENDENCIES settings_agree_test
+              aerial_phri_estimation_nodelets)
 endif()

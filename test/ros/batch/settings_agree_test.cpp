@@ -17,7 +17,9 @@
 #include <Eigen/Core>
 #include <ros/ros.h>
 
+#include "aerial_phri/lockstep/admittance_settings.h"
 #include "aerial_phri/lockstep/controller_settings.h"
+#include "aerial_phri/lockstep/observer_settings.h"
 #include "aerial_phri/lockstep/trajectory_settings.h"
 #include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/ros/ros_param_source.h"
@@ -156,6 +158,40 @@ TEST(SettingsAgree, Controller) {
                            s.limits.max_acceleration, s.limits.max_tilt, s.limits.workspace_min_W,
                            s.limits.workspace_max_W, s.geofence.enabled, s.geofence.margin, s.geofence.dwell,
                            s.loss_of_control.enabled, s.loss_of_control.max_tilt));
+}
+
+// The observer and the admittance: the main job's scenario (settings_agree_interaction.test:
+// flight.launch as batch_reproduces_ros.test runs it) against ScenarioOptions' defaults.
+const batch::Scenario& interactionScenario() {
+  static const batch::Scenario s = [] {
+    batch::ScenarioOptions o;
+    o.pkg_dir = param("pkg_dir");
+    return batch::loadScenario(o);
+  }();
+  return s;
+}
+
+TEST(SettingsAgree, Observer) {
+  if (param("scenario") != "push_interaction") GTEST_SKIP() << "settings_agree_interaction.test compares it";
+  expectAgree("/" + param("ns") + "/observer", lockstep::readObserverSettings, interactionScenario().observer,
+              AGREE_FIELDS(s.params.mode, s.params.momentum_gain, s.params.acceleration_cutoff_hz, s.params.tare.automatic,
+                           s.params.tare.min_altitude, s.params.tare.min_thrust_share, s.params.tare.max_speed,
+                           s.params.tare.max_rate, s.params.tare.max_change_force, s.params.tare.max_change_torque,
+                           s.params.tare.max_push_force, s.params.tare.max_push_torque, s.params.tare.hold_time,
+                           s.params.tare.window, s.params.tare.force_frame, s.params.tare.residual_frame,
+                           s.model_mass_scale, s.model_inertia_scale, s.stale_timeout));
+}
+
+// shape_roll_pitch is no setting: each host takes it from the URDF.
+TEST(SettingsAgree, Admittance) {
+  if (param("scenario") != "push_interaction") GTEST_SKIP() << "settings_agree_interaction.test compares it";
+  expectAgree("/" + param("ns") + "/admittance", lockstep::readAdmittanceSettings, interactionScenario().admittance,
+              AGREE_FIELDS(s.params.mass, s.params.stiffness, s.params.damping, s.params.force_deadband,
+                           s.params.torque_deadband, s.params.max_displacement, s.params.max_velocity,
+                           s.params.max_force, s.params.max_torque, s.compliant, s.engagement.engage_after,
+                           s.engagement.wait_for_tare, s.engagement.require_controller_state,
+                           s.engagement.airborne_height, s.engagement.ground_height, s.estimate_timeout,
+                           s.estimate_wait, s.lockstep));
 }
 
 }  // namespace
