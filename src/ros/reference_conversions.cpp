@@ -132,17 +132,4 @@ bool fromReferenceMsg(const trajectory_msgs::MultiDOFJointTrajectory& msg, Traje
   return true;
 }
 
-ControlReference toControlReference(const TrajectoryPoint& point) {
-  ControlReference ref;
-  ref.p_W = point.p_W;
-  ref.v_W = point.v_W;
-  ref.a_W = point.a_W;
-  ref.jerk_W = point.jerk_W;
-  ref.snap_W = point.snap_W;
-  ref.R_W_B = point.R_W_B;
-  ref.omega_B = point.R_W_B.transpose() * point.omega_W;
-  ref.omega_dot_B = point.R_W_B.transpose() * point.omega_dot_W;
-  return ref;
-}
-
 }  // namespace aerial_phri

@@ -21,6 +21,7 @@
 #include <ros/time.h>
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
+#include "aerial_phri/control/control_reference.h"
 #include "aerial_phri/control/control_types.h"
 #include "aerial_phri/trajectory/trajectory_point.h"
 
@@ -45,8 +46,8 @@ trajectory_msgs::MultiDOFJointTrajectory toReferenceMsg(const TrajectoryPoint& p
 bool fromReferenceMsg(const trajectory_msgs::MultiDOFJointTrajectory& msg, TrajectoryPoint* point,
                       std::string* error = nullptr);
 
-/// World-frame sample -> the controllers' reference (body rates in the desired body frame:
-/// omega_B = R^T omega_W and, exactly, omega_dot_B = R^T omega_dot_W).
-ControlReference toControlReference(const TrajectoryPoint& point);
+// toControlReference (world-frame sample -> the laws' reference, body rates in the desired body
+// frame: omega_B = R^T omega_W and, exactly, omega_dot_B = R^T omega_dot_W) is core:
+// aerial_phri/control/control_reference.h, included here for the nodes and tests that use it.
 
 }  // namespace aerial_phri

@@ -7,25 +7,13 @@
 #include <cstdio>
 #include <string>
 
+#include "aerial_phri/common/format.h"
 #include "aerial_phri/common/so3.h"
 #include "aerial_phri/lockstep/input_limits.h"
 #include "aerial_phri/lockstep/stamp.h"
 
 namespace aerial_phri {
 namespace lockstep {
-
-namespace {
-
-std::string format(const char* fmt, ...) {
-  char buf[768];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof(buf), fmt, args);
-  va_end(args);
-  return buf;
-}
-
-}  // namespace
 
 ControllerHaptic::ControllerHaptic(const ControllerHapticSettings& settings, const VehicleParams& model,
                                    bool fully_actuated, int64_t jump_tolerance_ns)

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "aerial_phri/common/format.h"
 #include "aerial_phri/common/so3.h"
+#include "aerial_phri/control/control_reference.h"
 #include "aerial_phri/control/controller_factory.h"
 #include "aerial_phri/lockstep/input_limits.h"
 #include "aerial_phri/lockstep/stamp.h"
@@ -19,33 +21,9 @@ namespace lockstep {
 
 namespace {
 
-std::string format(const char* fmt, ...) {
-  char buf[768];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof(buf), fmt, args);
-  va_end(args);
-  return buf;
-}
-
 double sec(int64_t ns) { return durationSec(ns); }
 
 int64_t jumpNs(const ControllerSettings& s) { return static_cast<int64_t>(std::llround(1e9 * s.time_jump_tolerance)); }
-
-// The laws' reference from a world-frame sample (as aerial_phri/ros/reference_conversions.h's
-// toControlReference, which lives with the message code): rates into the body frame.
-ControlReference controlReference(const TrajectoryPoint& point) {
-  ControlReference ref;
-  ref.p_W = point.p_W;
-  ref.v_W = point.v_W;
-  ref.a_W = point.a_W;
-  ref.jerk_W = point.jerk_W;
-  ref.snap_W = point.snap_W;
-  ref.R_W_B = point.R_W_B;
-  ref.omega_B = point.R_W_B.transpose() * point.omega_W;
-  ref.omega_dot_B = point.R_W_B.transpose() * point.omega_dot_W;
-  return ref;
-}
 
 TrajectoryPoint levelHold(const Eigen::Vector3d& p_W, double yaw) {
   TrajectoryPoint point;
@@ -479,7 +457,7 @@ void ControllerParticipant::step(int64_t stamp, const ControlState& x) {
   applyDisturbanceFeedback(stamp, x, dt);
   // Integrators hold their values while descending (on the ground they would only wind up).
   law_->setIntegrationEnabled(mode_ == ControllerMode::kArmed);
-  if (!law_->update(x, controlReference(point), dt)) {
+  if (!law_->update(x, toControlReference(point), dt)) {
     events_.warn("law_rejected", "law rejected the input: " + law_->rejectReason() + "; last safe command kept");
     answer_ = last_safe_command_;
     return;

@@ -67,20 +67,5 @@ inline bool readOdometry(const sim::SensorReading& r, Eigen::Vector3d* p_W, Eige
   return true;
 }
 
-/// The controllers' reference from a world-frame sample (toControlReference of
-/// reference_conversions.cpp: body rates in the desired body frame).
-inline ControlReference toControlReference(const TrajectoryPoint& point) {
-  ControlReference ref;
-  ref.p_W = point.p_W;
-  ref.v_W = point.v_W;
-  ref.a_W = point.a_W;
-  ref.jerk_W = point.jerk_W;
-  ref.snap_W = point.snap_W;
-  ref.R_W_B = point.R_W_B;
-  ref.omega_B = point.R_W_B.transpose() * point.omega_W;
-  ref.omega_dot_B = point.R_W_B.transpose() * point.omega_dot_W;
-  return ref;
-}
-
 }  // namespace batch
 }  // namespace aerial_phri
