@@ -7,7 +7,8 @@ add_library(aerial_phri_batch_lib STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_run.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/batch_scenario.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/lockstep_participants.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/push_trial.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/push_trial.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch/scripted_hand.cpp)
 set_property(TARGET aerial_phri_batch_lib PROPERTY INCLUDE_DIRECTORIES "")
 target_include_directories(aerial_phri_batch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/batch)
 target_link_libraries(aerial_phri_batch_lib PUBLIC aerial_phri_sim Threads::Threads)  # yaml-cpp comes with the core

@@ -12,7 +12,7 @@
      (scripted: scripts/haptic_hand.py moves the hand; interactive: nobody does, real time),
      handle_point (m, body, from the CoM; one value for the simulator's grip, the virtual
      environment and the controller), hand_* (the grip: N/m, N s/m, N m/rad, N m s/rad),
-     quad_lateral (force | moment), haptic_start (s sim), realtime (false | true = paced | free; default: false when
+     quad_lateral (force | moment), haptic_start (s sim), timeline_file (config/timeline_haptic.yaml), realtime (false | true = paced | free; default: false when
      scripted, paced when interactive), real_time_factor, lockstep (false = realtime:=free),
      noise, recorder (a test's Python recorder answers recorder/ack), virtual_environment (false:
      no virtual_environment node; someone else publishes haptic/wrench_desired, not awaited),
@@ -48,6 +48,8 @@
   <arg name="quad_lateral" default="force" doc="force | moment (quadrotor only)"/>
   <arg name="_check_quad_lateral" value="$(eval quad_lateral in ['force', 'moment'] or {}['quad_lateral:=%s is not valid; valid: force | moment' % quad_lateral])"/>
   <arg name="haptic_start" default="6.0"/>
+  <!-- The timeline (flight.launch's timeline_file): take off and hover where the hand grabs. -->
+  <arg name="timeline_file" default="$(find aerial_phri)/config/timeline_haptic.yaml"/>
   <!-- Pace (docs/launch_files.md): scripted runs in lockstep as fast as it goes; hand:=interactive
        in paced lockstep (held to the wall clock at real_time_factor: a person's hand/pose acts in
        real time, and a loaded machine slows the run instead of making it fall); realtime:=free is
@@ -104,6 +106,7 @@
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="law" value="$(arg law)"/>
     <arg name="timeline" value="haptic"/>
+    <arg name="timeline_file" value="$(arg timeline_file)"/>
     <arg name="ns" value="$(arg vehicle_ns)"/>
     <arg name="session" value="$(arg session)"/>
     <arg name="manager" value="$(arg manager)"/>

@@ -50,7 +50,12 @@ const char* kUsage =
     "                         --set admittance/stiffness=[20,20,20,1,1,1]\n"
     "  --haptic-environment NAME  the virtual environment of haptic.launch (wall | spring:\n"
     "                         config/<vehicle>_haptic_NAME.yaml) answers each state (the controller\n"
-    "                         takes it with --set controller/haptic=true; no hand coupling yet)\n"
+    "                         takes it with --set controller/haptic=true)\n"
+    "  --hand scripted|none   haptic.launch's hand: scripted = scripts/haptic_hand.py's hand (the\n"
+    "                         environment file's hand_script) holds the handle through the\n"
+    "                         simulator's hand coupling (none)\n"
+    "  --hand-stiffness N/m  --hand-damping N s/m  --hand-rotational-stiffness N m/rad\n"
+    "  --hand-rotational-damping N m s/rad   the grip (haptic.launch's defaults per vehicle)\n"
     "sweep options (each run samples uniformly in MIN:MAX from its own seed, so results do not\n"
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
@@ -244,6 +249,11 @@ int main(int argc, char** argv) {
       else if (key == "--envelope-fit") so.envelope_fit = parseBool(v, key);
       else if (key == "--envelope-share") so.envelope_share = parseDouble(v, key);
       else if (key == "--haptic-environment") so.haptic_environment = v;
+      else if (key == "--hand") so.hand = v;
+      else if (key == "--hand-stiffness") so.hand_stiffness = parseDouble(v, key);
+      else if (key == "--hand-damping") so.hand_damping = parseDouble(v, key);
+      else if (key == "--hand-rotational-stiffness") so.hand_rotational_stiffness = parseDouble(v, key);
+      else if (key == "--hand-rotational-damping") so.hand_rotational_damping = parseDouble(v, key);
       else if (key == "--trace" && !is_sweep) trace_path = v;
       else if (key == "--set") {  // node/key=value, as a launch file's <param> over the YAML
         const size_t eq = v.find('=');

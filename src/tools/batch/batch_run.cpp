@@ -19,6 +19,7 @@
 #include "aerial_phri/sim/rotor_command_queue.h"
 #include "lockstep_participants.h"
 #include "message_emulation.h"
+#include "scripted_hand.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -70,6 +71,7 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   c.initial_rotor_speeds = sc.initial_rotor_speeds;
   c.noise.enabled = o.noise;
   c.noise.seed = o.noise_seed;
+  if (sc.use_virtual_environment) c.hand = sc.hand;  // haptic.launch's sim_vehicle_params hand: {...}
   std::unique_ptr<sim::OdeWorld> world;
   {
     std::lock_guard<std::mutex> lock(odeMutex());
@@ -103,6 +105,10 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
   if (o.admittance) admittance.reset(new LockstepAdmittance(sc.admittance, sc.admittance_settings));
   std::unique_ptr<lockstep::VirtualEnvironmentParticipant> environment;
   if (sc.use_virtual_environment) environment.reset(new lockstep::VirtualEnvironmentParticipant(sc.virtual_environment));
+  // The scripted hand (haptic_hand.py): its pose answers each state, the world's hand coupling
+  // applies it (multirotor_sim onHandAnswer -> applyHandPose).
+  std::unique_ptr<ScriptedHand> hand;
+  if (sc.use_hand) hand.reset(new ScriptedHand(sc.hand_script));
   if (o.start_hovering) controller.armAtStart();
   // The controller's mode as controller/state carries it (its start-up state, latched, before
   // any state; then each change, stamped with the state it stepped on last: see below).
@@ -185,14 +191,20 @@ int64_t runScenario(const Scenario& sc, const std::function<bool(const StateSamp
     }
     controller.reference(t, out.reference);
     // haptic/wrench_desired of t_k (used from t_{k+1}), as the controller takes it from the
-    // environment nodelet in haptic.launch. The batch world has no hand coupling yet (the hand that
-    // holds the handle in multirotor_sim): a haptic run here renders the wrench on no hand.
+    // environment nodelet in haptic.launch (on the scripted hand with --hand scripted).
     if (environment && sc.controller.haptic.enabled) {
       lockstep::HapticWrench w;
       w.world = true;
       w.force = out.haptic_force_W;
       w.torque = out.haptic_torque_W;
       controller.hapticWrench(t, w);
+    }
+    // hand/pose of t_k: in lockstep the simulator applies it from the physics step that starts at
+    // t_k (the stamp), normalised as applyHandPose does; frame `none`: the hand holds nothing.
+    if (hand) {
+      const HandAnswer h = hand->answer(t, out.odometry.p_W, out.odometry.q_W_B);
+      const bool kept = h.holding ? world->hand(0).setHandPose(t, h.p_W, h.q_W.normalized()) : world->hand(0).releaseHand(t);
+      if (!kept) std::fprintf(stderr, "batch: hand/pose: the oldest buffered pose was dropped (hand/max_pending)\n");
     }
     // The haptic mode's accelerometer (imu t_k, used from t_{k+1}: the hand-hold detector).
     if (sc.controller.haptic.enabled) controller.hapticImu(t, out.odometry.specific_force_B);

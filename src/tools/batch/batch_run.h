@@ -11,7 +11,8 @@
  *     controller (rotor command), trajectory (reference/nominal; its takeoff / land requests
  *     reach the controller after its answer, as the blocking service call does), observer
  *     (wrench/estimate, wrench/bias on a tare), admittance (reference), virtual environment
- *     (haptic/wrench_desired, in a haptic scenario);
+ *     (haptic/wrench_desired, in a haptic scenario), the scripted hand (hand/pose, --hand
+ *     scripted: the world's hand coupling applies it from the step that starts at t_k);
  *  3. the answers are delivered (stamped t_k) and the command queued to act at t_k + delay;
  *  4. physics steps to t_{k+1}, popping the command due at each step.
  * multirotor_sim builds the t_0 state once before its loop (waitForParticipants) and again in it:
@@ -46,7 +47,7 @@ struct StateSample {
   bool allocation_saturated = false;    ///< the allocator clipped the demand of this answer
   bool tared = false;                   ///< the observer completed a tare with this answer
   /// haptic/wrench_desired answering t_k (the virtual environment's wrench ON THE HAND, world; zero
-  /// without one); the controller takes it only in its haptic mode (there is no hand coupling yet).
+  /// without one); the controller takes it only in its haptic mode.
   Eigen::Vector3d haptic_force_W = Eigen::Vector3d::Zero();   ///< N
   Eigen::Vector3d haptic_torque_W = Eigen::Vector3d::Zero();  ///< N m
 };

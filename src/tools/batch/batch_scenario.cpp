@@ -148,6 +148,26 @@ Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle) {
   fail("haptic: no handle point default for `" + vehicle + "` (haptic.launch runs hexarotor_tilted, crazyflie_x)");
 }
 
+sim::HandCouplingParams hapticHandDefault(const std::string& vehicle) {
+  // launch/haptic.launch: <arg name="hand_stiffness" default="$(eval {...}[vehicle])"/> and the
+  // three beside it (a firm grip for the hexarotor, a pivot for the Crazyflie).
+  sim::HandCouplingParams h;
+  if (vehicle == "hexarotor_tilted") {
+    h.stiffness = 300.0;
+    h.damping = 20.0;
+    h.rotational_stiffness = 5.0;
+    h.rotational_damping = 0.5;
+  } else if (vehicle == "crazyflie_x") {
+    h.stiffness = 20.0;
+    h.damping = 0.3;
+    h.rotational_stiffness = 0.0;
+    h.rotational_damping = 0.0;
+  } else {
+    fail("haptic: no hand grip default for `" + vehicle + "` (haptic.launch runs hexarotor_tilted, crazyflie_x)");
+  }
+  return h;
+}
+
 Scenario loadScenario(const ScenarioOptions& o) {
   Scenario s;
   s.options = o;
@@ -310,7 +330,26 @@ Scenario loadScenario(const ScenarioOptions& o) {
     s.virtual_environment = lockstep::readVirtualEnvironmentSettings(v);  // names the file and key
     for (const std::string& k : v.unreadOverrides())
       if (k != "handle_point") fail("override `virtual_environment/" + k + "`: " + file + " has no setting `" + k + "`");
+
+    // The simulator's hand coupling: haptic.launch's sim_vehicle_params hand: {...} (its grip
+    // arguments and handle_point; max_force, max_torque, timeout, max_pending multirotor_sim's).
+    sim::HandCouplingParams& h = s.hand;
+    const sim::HandCouplingParams d = hapticHandDefault(o.vehicle);
+    auto pick = [](double v, double fallback) { return std::isnan(v) ? fallback : v; };
+    h.stiffness = pick(o.hand_stiffness, d.stiffness);
+    h.damping = pick(o.hand_damping, d.damping);
+    h.rotational_stiffness = pick(o.hand_rotational_stiffness, d.rotational_stiffness);
+    h.rotational_damping = pick(o.hand_rotational_damping, d.rotational_damping);
+    h.handle_point_B = hp;
+    const std::string he = h.validate();
+    if (!he.empty()) fail("hand coupling (--hand-*, haptic.launch hand_*): " + he);
+    s.use_hand = o.hand == "scripted";
+    if (s.use_hand) s.hand_script = loadHandScript(file, hp);  // haptic_hand.py loads the same file
   }
+  if (!o.hand.empty() && o.hand != "none" && o.hand != "scripted")
+    fail("hand must be scripted or none, got `" + o.hand + "`");
+  if (o.hand == "scripted" && !s.use_virtual_environment)
+    fail("hand scripted needs a haptic environment (--haptic-environment: its file holds the hand_script)");
 
   // --- pushes: config/pushes_*.yaml (push_script.py ~pushes) ------------------------------------
   if (o.pushes_file != "none") {

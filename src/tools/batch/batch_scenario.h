@@ -28,10 +28,12 @@
 #include "aerial_phri/lockstep/virtual_environment_settings.h"
 #include "aerial_phri/model/vehicle_params.h"
 #include "aerial_phri/sim/collision_shape.h"
+#include "aerial_phri/sim/hand_coupling.h"
 #include "aerial_phri/sim/push_schedule.h"
 #include "aerial_phri/sim/world_params.h"
 #include "aerial_phri/trajectory/timeline.h"
 #include "lockstep_participants.h"
+#include "scripted_hand.h"
 
 namespace aerial_phri {
 namespace batch {
@@ -74,6 +76,17 @@ struct ScenarioOptions {
   std::string haptic_environment;
   /// m, body, from the CoM (haptic.launch handle_point); NaN: haptic.launch's default for the vehicle.
   Eigen::Vector3d handle_point_B = Eigen::Vector3d::Constant(std::nan(""));
+  /// haptic.launch `hand`: "scripted" = the hand of scripts/haptic_hand.py (the environment file's
+  /// hand_script) holds the handle through the simulator's hand coupling; empty or "none": no hand.
+  /// Needs haptic_environment.
+  std::string hand;
+  /// The grip (haptic.launch hand_stiffness N/m, hand_damping N s/m, hand_rotational_stiffness
+  /// N m/rad, hand_rotational_damping N m s/rad: the simulator's hand/...); NaN: haptic.launch's
+  /// default for the vehicle.
+  double hand_stiffness = std::nan("");
+  double hand_damping = std::nan("");
+  double hand_rotational_stiffness = std::nan("");
+  double hand_rotational_damping = std::nan("");
 };
 
 struct Scenario {
@@ -105,11 +118,21 @@ struct Scenario {
   bool use_virtual_environment = false;  ///< options.haptic_environment not empty
   /// The virtual_environment node's settings as haptic.launch gives them (its YAML + handle_point).
   lockstep::VirtualEnvironmentSettings virtual_environment;
+  /// The simulator's hand coupling as haptic.launch gives it (sim_vehicle_params hand: {stiffness,
+  /// damping, rotational_stiffness, rotational_damping, handle_point}, the rest multirotor_sim's
+  /// defaults); set with a haptic environment, engaged only while a hand holds the handle.
+  sim::HandCouplingParams hand;
+  bool use_hand = false;                 ///< options.hand == "scripted"
+  HandScript hand_script;                ///< the scripted hand (haptic_hand.py's ~hand_script)
 };
 
 /// haptic.launch's handle_point default for `vehicle` (m, body): (0, 0, -0.10) for the tilted
 /// hexarotor, 0 for the Crazyflie; throws for a vehicle haptic.launch does not run.
 Eigen::Vector3d hapticHandlePointDefault(const std::string& vehicle);
+
+/// haptic.launch's grip defaults for `vehicle` (hand_stiffness, hand_damping,
+/// hand_rotational_stiffness, hand_rotational_damping); throws for a vehicle haptic.launch does not run.
+sim::HandCouplingParams hapticHandDefault(const std::string& vehicle);
 
 /// Reads and validates everything; throws std::runtime_error naming the file and key.
 Scenario loadScenario(const ScenarioOptions& options);

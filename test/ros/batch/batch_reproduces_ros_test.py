@@ -1,5 +1,10 @@
 #!/usr/bin/python3
-"""The batch runner reproduces the lockstep ROS run (see batch_reproduces_ros.test).
+"""The batch runner reproduces the lockstep ROS run (see batch_reproduces_ros.test and
+batch_reproduces_ros_haptic.test).
+
+Parameters: ~ns, ~duration (s sim), ~pkg_dir, ~pushes (optional: sent to the simulator before the
+first answer, as push_script.py would), ~batch_args (optional: the aerial_phri_batch options that
+give the launch file's scenario, whitespace-separated; empty: its defaults, push_interaction's).
 
 Requirement (issue 11): the odometry of aerial_phri_batch and of the ROS run of the same scenario
 and seed agree within 1e-9 m at every stamp t_0 ... t_N. The test also prints the largest
@@ -59,7 +64,7 @@ class BatchReproducesRos(unittest.TestCase):
         while push.get_num_connections() == 0 and time.time() - wall0 < 60.0:
             time.sleep(0.01)
         self.assertGreater(push.get_num_connections(), 0, "the simulator does not subscribe to push")
-        pushes = sorted(rospy.get_param("~pushes"), key=lambda e: float(e["t"]))
+        pushes = sorted(rospy.get_param("~pushes", []), key=lambda e: float(e["t"]))
         for e in pushes:
             m = Push()
             m.header.stamp = rospy.Time.from_sec(float(e["t"]))
@@ -69,7 +74,8 @@ class BatchReproducesRos(unittest.TestCase):
             m.point.x, m.point.y, m.point.z = [float(x) for x in e.get("point", [0, 0, 0])]
             m.duration = float(e.get("duration", 0.0))
             push.publish(m)
-        time.sleep(0.5)  # delivered before the first answer
+        if pushes:
+            time.sleep(0.5)  # delivered before the first answer
         big = dict(queue_size=None, buff_size=2 ** 24, tcp_nodelay=True)
         rospy.Subscriber(ns + "/wrench/estimate", WrenchStamped, on_est, **big)
         rospy.Subscriber(ns + "/odometry", Odometry, on_odom, **big)
@@ -81,8 +87,9 @@ class BatchReproducesRos(unittest.TestCase):
         ros_wall = time.time() - wall0
         ros_odom = dict(ros_odom)
 
-        trace = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "aerial_phri_batch_reproduces_ros.csv")
-        cmd = [batch_binary(), "run", "--pkg", pkg_dir, "--duration", repr(duration), "--trace", trace]
+        trace = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "aerial_phri_%s.csv" % rospy.get_name().strip("/"))
+        batch_args = str(rospy.get_param("~batch_args", "")).split()
+        cmd = [batch_binary(), "run", "--pkg", pkg_dir, "--duration", repr(duration)] + batch_args + ["--trace", trace]
         wall1 = time.time()
         out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
         batch_wall = time.time() - wall1
