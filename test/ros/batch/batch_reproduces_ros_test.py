@@ -4,7 +4,10 @@ batch_reproduces_ros_haptic.test).
 
 Parameters: ~ns, ~duration (s sim), ~pkg_dir, ~pushes (optional: sent to the simulator before the
 first answer, as push_script.py would), ~batch_args (optional: the aerial_phri_batch options that
-give the launch file's scenario, whitespace-separated; empty: its defaults, push_interaction's).
+give the launch file's scenario, whitespace-separated; empty: its defaults, push_interaction's),
+~expect (optional: {max_p_x_above: m, final_p_z_below: m}: the ROS run must show the scenario's
+events, e.g. the hand pushing the vehicle into the wall and the land, or the comparison proves
+little).
 
 Requirement (issue 11): the odometry of aerial_phri_batch and of the ROS run of the same scenario
 and seed agree within 1e-9 m at every stamp t_0 ... t_N. The test also prints the largest
@@ -134,6 +137,14 @@ class BatchReproducesRos(unittest.TestCase):
         self.assertGreater(dp_other, 1e3 * REQUIREMENT_M, "the comparison does not see a different seed")
         self.assertGreaterEqual(len(common), n, "stamps missing: ROS %d, batch %d" % (len(ros_odom), len(batch)))
         self.assertEqual(set(ros_odom), set(batch) & set(ros_odom), "stamps of the ROS run missing in the batch run")
+        expect = rospy.get_param("~expect", {})
+        last = ros_odom[max(ros_odom)]
+        max_x = max(v[0] for v in ros_odom.values())
+        print("[batch_reproduces_ros] the ROS run: max p_x %.4f m, final p_z %.4f m (expected: %s)" % (max_x, last[2], expect))
+        if "max_p_x_above" in expect:
+            self.assertGreater(max_x, float(expect["max_p_x_above"]), "the scenario's push along x did not happen")
+        if "final_p_z_below" in expect:
+            self.assertLess(last[2], float(expect["final_p_z_below"]), "the scenario's land did not happen")
         self.assertLessEqual(dp, REQUIREMENT_M)
 
 
