@@ -23,10 +23,18 @@ REFUSED = [
     (["--sweep-seed", "-1"], "--sweep-seed must be a whole number in [0, 9007199254740992]"),
     (["--seed", "nan"], "--seed must be a whole number"),
 ]
+# The haptic scenario's hand (haptic.launch hand, hand_*): a bad value is named (run: the scenario is
+# loaded before anything runs).
+RUN_REFUSED = [
+    (["--hand", "left"], "hand must be scripted or none, got `left`"),
+    (["--hand", "scripted"], "hand scripted needs a haptic environment"),
+    (["--haptic-environment", "wall", "--hand-stiffness", "-1"], "hand/stiffness must be >= 0"),
+    (["--haptic-environment", "wall", "--hand-damping", "x"], "--hand-damping must be a number, got `x`"),
+]
 
 failures = []
-for args, expected in REFUSED:
-    p = subprocess.run([BATCH, "sweep"] + args, capture_output=True, text=True, timeout=60)
+for command, args, expected in [("sweep",) + c for c in REFUSED] + [("run",) + c for c in RUN_REFUSED]:
+    p = subprocess.run([BATCH, command] + args, capture_output=True, text=True, timeout=60)
     ok = p.returncode == 1 and expected in p.stderr and p.stdout == ""
     print(("ok      " if ok else "FAILED  ") + " ".join(args) + f" -> rc {p.returncode}: {p.stderr.strip()}")
     if not ok:
