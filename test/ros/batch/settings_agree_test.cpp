@@ -158,6 +158,48 @@ TEST(SettingsAgree, Controller) {
                            s.loss_of_control.enabled, s.loss_of_control.max_tilt));
 }
 
+// The simulator's hand coupling (haptic.launch's sim_vehicle_params hand: {...} into the sim's
+// ~vehicles[0]/hand, read as multirotor_sim_params.cpp does: a missing key keeps the
+// HandCouplingParams default) vs the batch scenario's Scenario::hand (haptic.launch's hand_*
+// defaults as hapticHandDefault holds them, handle_point, the rest the defaults).
+double xmlNumber(XmlRpc::XmlRpcValue& v, const char* key, double fallback) {
+  if (!v.hasMember(key)) return fallback;
+  XmlRpc::XmlRpcValue& x = v[key];
+  if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(x);
+  return static_cast<double>(x);
+}
+TEST(SettingsAgree, HandCoupling) {
+  XmlRpc::XmlRpcValue vehicles;
+  ASSERT_TRUE(ros::NodeHandle("/sim").getParam("vehicles", vehicles)) << "/sim/vehicles";
+  ASSERT_EQ(vehicles.getType(), XmlRpc::XmlRpcValue::TypeArray);
+  ASSERT_TRUE(vehicles[0].hasMember("hand")) << "/sim/vehicles[0]/hand: haptic.launch gives the simulator a grip";
+  XmlRpc::XmlRpcValue& h = vehicles[0]["hand"];
+  sim::HandCouplingParams node;
+  node.stiffness = xmlNumber(h, "stiffness", node.stiffness);
+  node.damping = xmlNumber(h, "damping", node.damping);
+  node.rotational_stiffness = xmlNumber(h, "rotational_stiffness", node.rotational_stiffness);
+  node.rotational_damping = xmlNumber(h, "rotational_damping", node.rotational_damping);
+  if (h.hasMember("handle_point"))
+    for (int i = 0; i < 3; ++i) {
+      XmlRpc::XmlRpcValue& x = h["handle_point"][i];
+      node.handle_point_B(i) = x.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(x) : static_cast<double>(x);
+    }
+  node.max_force = xmlNumber(h, "max_force", node.max_force);
+  node.max_torque = xmlNumber(h, "max_torque", node.max_torque);
+  node.timeout = xmlNumber(h, "timeout", node.timeout);
+  node.max_pending = static_cast<int>(xmlNumber(h, "max_pending", node.max_pending));
+  const auto fields = AGREE_FIELDS(s.stiffness, s.damping, s.rotational_stiffness, s.rotational_damping,
+                                   s.handle_point_B, s.max_force, s.max_torque, s.timeout, s.max_pending);
+  const Fields a = fields(node), b = fields(hapticScenario().hand);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].second, b[i].second) << "/sim/vehicles[0]/hand: `" << a[i].first << "`: the simulator reads "
+                                        << a[i].second << ", the batch runner " << b[i].second;
+    std::printf("%s %-36s node %s  batch %s\n", a[i].second == b[i].second ? "same" : "DIFF", a[i].first.c_str(),
+                a[i].second.c_str(), b[i].second.c_str());
+  }
+}
+
 }  // namespace
 }  // namespace aerial_phri
 
