@@ -7,6 +7,23 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Sanitizer builds (docs/testing.md; scripts/test.sh --sanitize=address|thread builds into build_asan/ or
+# build_tsan/): every target of the tree, core included, gets the flags. -g1 keeps line tables for the
+# reports at little build cost. Eigen must not assume its own alignment bookkeeping around an
+# intercepted malloc, or ASan reports false heap overflows against the uninstrumented Debian libraries.
+set(AERIAL_PHRI_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan + UBSan) or thread (TSan)")
+if(AERIAL_PHRI_SANITIZE STREQUAL "address")
+  set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+elseif(AERIAL_PHRI_SANITIZE STREQUAL "thread")
+  set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=thread)
+elseif(NOT AERIAL_PHRI_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "AERIAL_PHRI_SANITIZE must be empty, address or thread (got '${AERIAL_PHRI_SANITIZE}')")
+endif()
+if(AERIAL_PHRI_SANITIZE_FLAGS)
+  add_compile_options(${AERIAL_PHRI_SANITIZE_FLAGS} -fno-omit-frame-pointer -g1)
+  add_link_options(${AERIAL_PHRI_SANITIZE_FLAGS})
+endif()
 
 # find_package(catkin) snapshots the devel space's environment (setup_cached.sh) and puts the
 # devel Python path on PYTHONPATH only if that directory already exists; the generated message
@@ -46,6 +63,35 @@ catkin_package(
   LIBRARIES aerial_phri_core
   CATKIN_DEPENDS message_runtime ${ROS_DEPS}
 )
+
+# Sanitizer builds: the nodelet manager (Debian's, not instrumented) must start with the sanitizer
+# runtime preloaded; this workspace's lib/nodelet/ holds a wrapper that does it (the manager's two
+# helper scripts linked beside it, since the first workspace holding lib/nodelet is the only one searched).
+if(AERIAL_PHRI_SANITIZE_FLAGS)
+  if(AERIAL_PHRI_SANITIZE STREQUAL "address")
+    set(sanitize_runtime_names libasan.so libubsan.so)
+  else()
+    set(sanitize_runtime_names libtsan.so)
+  endif()
+  set(AERIAL_PHRI_SANITIZE_RUNTIME "")
+  foreach(runtime_name ${sanitize_runtime_names})
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime_name}
+      OUTPUT_VARIABLE runtime_path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${runtime_path}" OR NOT EXISTS "${runtime_path}")
+      message(FATAL_ERROR "AERIAL_PHRI_SANITIZE=${AERIAL_PHRI_SANITIZE}: ${runtime_name} not found (got '${runtime_path}')")
+    endif()
+    list(APPEND AERIAL_PHRI_SANITIZE_RUNTIME ${runtime_path})
+  endforeach()
+  string(REPLACE ";" ":" AERIAL_PHRI_SANITIZE_RUNTIME "${AERIAL_PHRI_SANITIZE_RUNTIME}")
+  configure_file(cmake/sanitize_nodelet.sh.in ${CMAKE_BINARY_DIR}/sanitize/nodelet @ONLY)
+  file(COPY ${CMAKE_BINARY_DIR}/sanitize/nodelet DESTINATION ${CATKIN_DEVEL_PREFIX}/lib/nodelet
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  install(PROGRAMS ${CMAKE_BINARY_DIR}/sanitize/nodelet DESTINATION lib/nodelet)
+  foreach(helper list_nodelets declared_nodelets)
+    file(CREATE_LINK /usr/lib/nodelet/${helper} ${CATKIN_DEVEL_PREFIX}/lib/nodelet/${helper} SYMBOLIC)
+    install(PROGRAMS /usr/lib/nodelet/${helper} DESTINATION lib/nodelet)
+  endforeach()
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Core: pure C++/Eigen (+ urdfdom/tinyxml2 for loading). It sees no ROS include directory, so a
