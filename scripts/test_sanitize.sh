@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The test suite under the sanitizers (docs/testing.md), called by scripts/test.sh --sanitize=MODE:
+#   bash scripts/test.sh --sanitize=address [CTEST_ARGS...]   # ASan + UBSan, every test
+#   bash scripts/test.sh --sanitize=thread  [CTEST_ARGS...]   # TSan, the threaded subset below
+# Builds the whole tree (core, nodes, nodelets, tests) with AERIAL_PHRI_SANITIZE=MODE into
+# build_asan/ install_asan/ log_asan/ (build_tsan/ ... for thread), so the normal build is untouched,
+# then runs the tests with every sanitizer report written to a file, and fails if any test fails
+# or any process wrote a report (a report from a process a test does not check still fails the
+# run). Extra arguments go to ctest, e.g. -R 'executor|lockstep' to run a subset.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1#--sanitize=}
+shift
+case "$mode" in
+  address) sfx=asan ;;
+  thread) sfx=tsan ;;
+  *) echo "[aerial_phri] --sanitize must be address or thread (got '$mode')" >&2; exit 2 ;;
+esac
+ctest_args=("$@")
+# TSan: the tests whose threads share state with the lockstep transport: the inline executor and
+# the direct hand-over (executor_identical, lockstep_topic, haptic_identical, state_source_nodelets,
+# sim_participants, admittance_faults, which destroys direct subscribers mid-run), the lockstep
+# unit tests, and the batch runner's worker threads (batch_*).
+tsan_subset='executor_identical|lockstep_topic|lockstep_stamped_buffer|sim_lockstep_barrier|haptic_identical|state_source_nodelets|sim_participants|admittance_faults|batch_'
+if [ "$mode" = thread ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-R "$tsan_subset"); fi
+supp_dir=$PWD/scripts/sanitize
+
+bash scripts/install_deps.sh
+start=$(date +%s)
+export MAKEFLAGS=${MAKEFLAGS:--j2}
+BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
+built=$(date +%s)
+set +u; source "install_$sfx/setup.bash"; set -u
+export ROS_HOME="${ROS_HOME:-$(mktemp -d /tmp/aerial_phri_ros_home.XXXXXX)}"
+export ROS_LOG_DIR="$ROS_HOME/log"
+reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
+# Every instrumented process (our nodes and gtests; the nodelet manager through the preloading
+# wrapper the build puts in lib/nodelet/) writes its reports to $reports/<kind>.<exe>.<pid>.
+# UBSan aborts on the first report (the build uses -fno-sanitize-recover=undefined).
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan:log_exe_name=1"
+export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1"
+export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
+rc=0
+colcon --log-base "log_$sfx" test --build-base "build_$sfx" --install-base "install_$sfx" \
+  --return-code-on-test-failure --event-handlers console_direct+ \
+  --ctest-args --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}" || rc=$?
+colcon test-result --test-result-base "build_$sfx" --verbose || rc=$?
+done_s=$(date +%s)
+n_reports=0
+for f in "$reports"/*; do
+  [ -e "$f" ] || continue
+  n_reports=$((n_reports + 1))
+  echo "[aerial_phri] ===== sanitizer report $f"
+  cat "$f"
+done
+echo "[aerial_phri] sanitize=$mode: build $((built - start)) s, tests $((done_s - built)) s," \
+     "$n_reports sanitizer report file(s) in $reports"
+if [ $rc -ne 0 ] || [ $n_reports -ne 0 ]; then
+  echo "[aerial_phri] SANITIZER TESTS FAILED (rc $rc, $n_reports report(s))"
+  exit 1
+fi
+echo "[aerial_phri] all sanitizer tests passed, 0 reports"
