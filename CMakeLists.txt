@@ -8,8 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Sanitizer builds (docs/testing.md; scripts/test.sh --sanitize=address|thread builds into build_asan/ or
-# build_tsan/): every target of the tree, core included, gets the flags. -g1 keeps line tables for the
-# reports at little build cost. Eigen must not assume its own alignment bookkeeping around an
+# build_tsan/): every target of the tree, core included, gets the flags. -O1 (after the build type's
+# -O3, so it wins) as the sanitizers' documentation advises: it halves the build of the Eigen-heavy
+# files, and the tests run in lockstep, so slower code only takes longer. -g1 keeps line tables for
+# the reports at little build cost. Eigen must not assume its own alignment bookkeeping around an
 # intercepted malloc, or ASan reports false heap overflows against the uninstrumented Debian libraries.
 set(AERIAL_PHRI_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan + UBSan) or thread (TSan)")
 if(AERIAL_PHRI_SANITIZE STREQUAL "address")
@@ -21,7 +23,7 @@ elseif(NOT AERIAL_PHRI_SANITIZE STREQUAL "")
   message(FATAL_ERROR "AERIAL_PHRI_SANITIZE must be empty, address or thread (got '${AERIAL_PHRI_SANITIZE}')")
 endif()
 if(AERIAL_PHRI_SANITIZE_FLAGS)
-  add_compile_options(${AERIAL_PHRI_SANITIZE_FLAGS} -fno-omit-frame-pointer -g1)
+  add_compile_options(${AERIAL_PHRI_SANITIZE_FLAGS} -fno-omit-frame-pointer -O1 -g1)
   add_link_options(${AERIAL_PHRI_SANITIZE_FLAGS})
 endif()
 
