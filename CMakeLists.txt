@@ -8,22 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Sanitizer builds (docs/testing.md; scripts/test.sh --sanitize=address|thread builds into build_asan/ or
-# build_tsan/): every target of the tree, core included, gets the flags. -O1 (after the build type's
-# -O3, so it wins) as the sanitizers' documentation advises: it halves the build of the Eigen-heavy
-# files, and the tests run in lockstep, so slower code only takes longer. -g1 keeps line tables for
-# the reports at little build cost. Eigen must not assume its own alignment bookkeeping around an
+# build_tsan/): every target of the tree, core included, gets the flags. The optimisation level comes
+# after the build type's -O3, so it wins: ASan + UBSan at -O0 (nothing optimised away; half the
+# compile CPU of -O1 on the Eigen-heavy files, 4.2 s against 8.1 s for wrench_observer.cpp), TSan at
+# -O1 as its documentation advises (at -O0 every local goes through instrumented memory). The
+# tests run in lockstep, so slower code only takes longer. -g1 keeps line tables for the reports. Eigen must not assume its own alignment bookkeeping around an
 # intercepted malloc, or ASan reports false heap overflows against the uninstrumented Debian libraries.
 set(AERIAL_PHRI_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan + UBSan) or thread (TSan)")
 if(AERIAL_PHRI_SANITIZE STREQUAL "address")
   set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  set(sanitize_opt -O0)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 elseif(AERIAL_PHRI_SANITIZE STREQUAL "thread")
   set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=thread)
+  set(sanitize_opt -O1)
 elseif(NOT AERIAL_PHRI_SANITIZE STREQUAL "")
   message(FATAL_ERROR "AERIAL_PHRI_SANITIZE must be empty, address or thread (got '${AERIAL_PHRI_SANITIZE}')")
 endif()
 if(AERIAL_PHRI_SANITIZE_FLAGS)
-  add_compile_options(${AERIAL_PHRI_SANITIZE_FLAGS} -fno-omit-frame-pointer -O1 -g1)
+  add_compile_options(${AERIAL_PHRI_SANITIZE_FLAGS} -fno-omit-frame-pointer ${sanitize_opt} -g1)
   add_link_options(${AERIAL_PHRI_SANITIZE_FLAGS})
 endif()
 

@@ -6,11 +6,14 @@
 # build_asan/ install_asan/ log_asan/ (build_tsan/ ... for thread), so the normal build is untouched,
 # then runs the tests with every sanitizer report written to a file, and fails if any test fails
 # or any process wrote a report (a report from a process a test does not check still fails the
-# run). Extra arguments go to ctest, e.g. -R 'executor|lockstep' to run a subset.
+# run). --no-build reuses build_asan/ (or build_tsan/) as it is, e.g. after building some targets
+# with cmake --build. Other arguments go to ctest, e.g. -R 'executor|lockstep' to run a subset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1#--sanitize=}
 shift
+build=1
+if [ "${1:-}" = --no-build ]; then build=0; shift; fi
 case "$mode" in
   address) sfx=asan ;;
   thread) sfx=tsan ;;
@@ -25,12 +28,19 @@ tsan_subset='executor_identical|lockstep_topic|lockstep_stamped_buffer|sim_locks
 if [ "$mode" = thread ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-R "$tsan_subset"); fi
 supp_dir=$PWD/scripts/sanitize
 
-bash scripts/install_deps.sh
+build_dir=build_$sfx/aerial_phri
 start=$(date +%s)
-export MAKEFLAGS=${MAKEFLAGS:--j2}
-BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
+if [ $build -eq 1 ]; then
+  bash scripts/install_deps.sh
+  export MAKEFLAGS=${MAKEFLAGS:--j2}
+  BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
+fi
 built=$(date +%s)
-set +u; source "install_$sfx/setup.bash"; set -u
+if ! grep -q "^AERIAL_PHRI_SANITIZE:STRING=$mode\$" "$build_dir/CMakeCache.txt" 2>/dev/null; then
+  echo "[aerial_phri] $build_dir is not an AERIAL_PHRI_SANITIZE=$mode build" >&2; exit 2
+fi
+# ctest in the build tree, as colcon test does; each test sets up the devel space itself.
+set +u; source "$build_dir/devel/setup.bash"; set -u
 export ROS_HOME="${ROS_HOME:-$(mktemp -d /tmp/aerial_phri_ros_home.XXXXXX)}"
 export ROS_LOG_DIR="$ROS_HOME/log"
 reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
@@ -42,10 +52,7 @@ export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
 rc=0
-colcon --log-base "log_$sfx" test --build-base "build_$sfx" --install-base "install_$sfx" \
-  --return-code-on-test-failure --event-handlers console_direct+ \
-  --ctest-args --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}" || rc=$?
-colcon test-result --test-result-base "build_$sfx" --verbose || rc=$?
+(cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") || rc=$?
 done_s=$(date +%s)
 n_reports=0
 for f in "$reports"/*; do
