@@ -46,13 +46,17 @@ export ROS_LOG_DIR="$ROS_HOME/log"
 reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
 # Every instrumented process (our nodes and gtests; the nodelet manager through the preloading
 # wrapper the build puts in lib/nodelet/) writes its reports to $reports/<kind>.<exe>.<pid>.
-# UBSan aborts on the first report (the build uses -fno-sanitize-recover=undefined).
+# UBSan aborts on the first report (the build uses -fno-sanitize-recover=undefined); beside ASan,
+# GCC 12's UBSan ignores log_path and prints to stderr, so its reports are also looked for in the
+# test output and in the nodes' logs (ROS_LOG_DIR) below.
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan:log_exe_name=1"
 export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
 rc=0
-(cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") || rc=$?
+ctest_log=$ROS_HOME/ctest_output.log
+(cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") 2>&1 |
+  tee "$ctest_log" || rc=$?
 done_s=$(date +%s)
 n_reports=0
 for f in "$reports"/*; do
@@ -61,6 +65,14 @@ for f in "$reports"/*; do
   echo "[aerial_phri] ===== sanitizer report $f"
   cat "$f"
 done
+ubsan_pattern='[^ ]+:[0-9]+:[0-9]+: runtime error: '
+# ctest's LastTest.log holds the whole output of every test, passed ones included.
+scan=("$build_dir/Testing/Temporary/LastTest.log" "$ROS_LOG_DIR")
+if grep -rEq "$ubsan_pattern" "${scan[@]}" 2>/dev/null; then
+  echo "[aerial_phri] ===== UBSan reports (stderr of the tests and the nodes' logs)"
+  grep -rE -A12 "$ubsan_pattern" "${scan[@]}" 2>/dev/null || true
+  n_reports=$((n_reports + $(grep -rEh "$ubsan_pattern" "${scan[@]}" 2>/dev/null | wc -l)))
+fi
 echo "[aerial_phri] sanitize=$mode: build $((built - start)) s, tests $((done_s - built)) s," \
      "$n_reports sanitizer report file(s) in $reports"
 if [ $rc -ne 0 ] || [ $n_reports -ne 0 ]; then
