@@ -12,8 +12,9 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # after the build type's -O3, so it wins: ASan + UBSan at -O0 (nothing optimised away; half the
 # compile CPU of -O1 on the Eigen-heavy files, 4.2 s against 8.1 s for wrench_observer.cpp), TSan at
 # -O1 as its documentation advises (at -O0 every local goes through instrumented memory). The
-# tests run in lockstep, so slower code only takes longer. -g1 keeps line tables for the reports. Eigen must not assume its own alignment bookkeeping around an
-# intercepted malloc, or ASan reports false heap overflows against the uninstrumented Debian libraries.
+# tests run in lockstep, so slower code only takes longer. -g1 keeps line tables for the reports.
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: Eigen must not keep its own alignment offset around an intercepted
+# malloc, or ASan reports false heap overflows against the uninstrumented Debian libraries.
 set(AERIAL_PHRI_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan + UBSan) or thread (TSan)")
 if(AERIAL_PHRI_SANITIZE STREQUAL "address")
   set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
