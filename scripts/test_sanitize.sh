@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# The test suite under the sanitizers (docs/testing.md), called by scripts/test.sh --sanitize=MODE:
+#   bash scripts/test.sh --sanitize=address [CTEST_ARGS...]   # ASan + UBSan, every test
+#   bash scripts/test.sh --sanitize=thread  [CTEST_ARGS...]   # TSan, the threaded subset below
+# Builds the whole tree (core, nodes, nodelets, tests) with AERIAL_PHRI_SANITIZE=MODE into
+# build_asan/ install_asan/ log_asan/ (build_tsan/ ... for thread), so the normal build is untouched,
+# then runs the tests with every sanitizer report written to a file, and fails if any test fails
+# or any process wrote a report (a report from a process a test does not check still fails the
+# run). --no-build reuses build_asan/ (or build_tsan/) as it is, e.g. after building some targets
+# with cmake --build. Other arguments go to ctest, e.g. -R 'executor|lockstep' to run a subset.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1#--sanitize=}
+shift
+build=1
+if [ "${1:-}" = --no-build ]; then build=0; shift; fi
+case "$mode" in
+  address) sfx=asan ;;
+  thread) sfx=tsan ;;
+  *) echo "[aerial_phri] --sanitize must be address or thread (got '$mode')" >&2; exit 2 ;;
+esac
+ctest_args=("$@")
+# TSan: the tests whose threads share state with the lockstep transport: the inline executor and
+# the direct hand-over (executor_identical, lockstep_topic, haptic_identical, state_source_nodelets,
+# sim_participants, admittance_faults, which destroys direct subscribers mid-run), the lockstep
+# unit tests, and the batch runner's worker threads (batch_*).
+tsan_subset='executor_identical|lockstep_topic|lockstep_stamped_buffer|sim_lockstep_barrier|haptic_identical|state_source_nodelets|sim_participants|admittance_faults|batch_'
+if [ "$mode" = thread ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-R "$tsan_subset"); fi
+supp_dir=$PWD/scripts/sanitize
+
+build_dir=build_$sfx/aerial_phri
+start=$(date +%s)
+if [ $build -eq 1 ]; then
+  bash scripts/install_deps.sh
+  export MAKEFLAGS=${MAKEFLAGS:--j2}
+  BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
+fi
+built=$(date +%s)
+if ! grep -q "^AERIAL_PHRI_SANITIZE:STRING=$mode\$" "$build_dir/CMakeCache.txt" 2>/dev/null; then
+  echo "[aerial_phri] $build_dir is not an AERIAL_PHRI_SANITIZE=$mode build" >&2; exit 2
+fi
+# ctest in the build tree, as colcon test does; each test sets up the devel space itself.
+set +u; source "$build_dir/devel/setup.bash"; set -u
+export ROS_HOME="${ROS_HOME:-$(mktemp -d /tmp/aerial_phri_ros_home.XXXXXX)}"
+export ROS_LOG_DIR="$ROS_HOME/log"
+reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
+# Every instrumented process (our nodes and gtests; the nodelet manager through the preloading
+# wrapper the build puts in lib/nodelet/) writes its reports to $reports/<kind>.<exe>.<pid>.
+# UBSan aborts on the first report (the build uses -fno-sanitize-recover=undefined); beside ASan,
+# GCC 12's UBSan ignores log_path and prints to stderr, so its reports are also looked for in the
+# test output and in the nodes' logs (ROS_LOG_DIR) below.
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan:log_exe_name=1"
+export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1"
+export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
+rc=0
+ctest_log=$ROS_HOME/ctest_output.log
+(cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") 2>&1 |
+  tee "$ctest_log" || rc=$?
+done_s=$(date +%s)
+n_reports=0
+for f in "$reports"/*; do
+  [ -e "$f" ] || continue
+  n_reports=$((n_reports + 1))
+  echo "[aerial_phri] ===== sanitizer report $f"
+  cat "$f"
+done
+ubsan_pattern='[^ ]+:[0-9]+:[0-9]+: runtime error: '
+# ctest's LastTest.log holds the whole output of every test, passed ones included.
+scan=("$build_dir/Testing/Temporary/LastTest.log" "$ROS_LOG_DIR")
+if grep -rEq "$ubsan_pattern" "${scan[@]}" 2>/dev/null; then
+  echo "[aerial_phri] ===== UBSan reports (stderr of the tests and the nodes' logs)"
+  grep -rE -A12 "$ubsan_pattern" "${scan[@]}" 2>/dev/null || true
+  n_reports=$((n_reports + $(grep -rEh "$ubsan_pattern" "${scan[@]}" 2>/dev/null | wc -l)))
+fi
+echo "[aerial_phri] sanitize=$mode: build $((built - start)) s, tests $((done_s - built)) s," \
+     "$n_reports sanitizer report file(s) in $reports"
+if [ $rc -ne 0 ] || [ $n_reports -ne 0 ]; then
+  echo "[aerial_phri] SANITIZER TESTS FAILED (rc $rc, $n_reports report(s))"
+  exit 1
+fi
+echo "[aerial_phri] all sanitizer tests passed, 0 reports"
