@@ -227,6 +227,14 @@ TEST_F(LockstepTopicTest, OutsideSubscriberGetsEveryMessageOnce) {
   settle(q_);
   got = Received();
   outside = Received();
+  // A slow relay (a loaded machine, a sanitizer build) may still deliver warm-up probes (x = -1)
+  // after this reset: they are not the test's messages, so they are counted out.
+  auto real = [](const Received& r) {
+    std::vector<boost::shared_ptr<Msg const>> v;
+    for (const auto& m : r.msgs)
+      if (m->point.x >= 0) v.push_back(m);
+    return v;
+  };
   LockstepTopics::setActive(true);
   std::vector<boost::shared_ptr<Msg const>> sent;
   // One message in flight at a time: the relay (topic_tools, queues of 10) drops what it cannot
@@ -235,10 +243,14 @@ TEST_F(LockstepTopicTest, OutsideSubscriberGetsEveryMessageOnce) {
   for (int k = 0; k < 50; ++k) {
     sent.push_back(makeMsg(k));
     pub.publish(sent.back());
-    ASSERT_TRUE(spinUntil(q_, [&] { return outside.msgs.size() >= static_cast<size_t>(k + 1); }))
-        << "message " << k << " did not come back through the relay (outside got " << outside.msgs.size() << ")";
+    ASSERT_TRUE(spinUntil(q_, [&] { return real(outside).size() >= static_cast<size_t>(k + 1); }))
+        << "message " << k << " did not come back through the relay (outside got " << real(outside).size() << ")";
   }
   settle(q_);
+  std::printf("[lockstep_topic] late warm-up probes counted out: %zu outside, %zu in-process\n",
+              outside.msgs.size() - real(outside).size(), got.msgs.size() - real(got).size());
+  got.msgs = real(got);
+  outside.msgs = real(outside);
   // In this process: once each (roscpp's copy of a handed-over message is dropped).
   ASSERT_EQ(got.msgs.size(), 50u);
   for (int k = 0; k < 50; ++k) EXPECT_EQ(got.msgs[k].get(), sent[k].get());
