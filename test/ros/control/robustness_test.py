@@ -13,6 +13,7 @@ import unittest
 import rospy
 import rostest
 from aerial_phri.msg import Push
+from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import UInt64
 from trajectory_msgs.msg import MultiDOFJointTrajectory
@@ -29,10 +30,18 @@ class Track(object):
         rospy.Subscriber(ns + "/reference/nominal", MultiDOFJointTrajectory, self.on_ref,
                          queue_size=100000, buff_size=2 ** 24, tcp_nodelay=True)
         self.push = rospy.Publisher(ns + "/push", Push, queue_size=10, latch=True)
+        # An optional lockstep participant (robustness.test): the simulator waits for this answer
+        # to each state, so no odometry is lost however loaded the machine (before: 8566 of 9500
+        # needed were received at a load of 20). Advertised last: the simulator starts once it
+        # sees this publisher, and by then the subscriptions above are in place.
+        self.ack = rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100, tcp_nodelay=True)
 
     def on_odom(self, m):
         p = m.pose.pose.position
         self.odom[m.header.stamp.to_nsec()] = (m.header.stamp.to_sec(), (p.x, p.y, p.z))
+        a = PointStamped()
+        a.header.stamp = m.header.stamp
+        self.ack.publish(a)
 
     def on_ref(self, m):
         if m.points and m.points[0].transforms:
@@ -86,7 +95,7 @@ class RobustnessTest(unittest.TestCase):
         sys.stdout.flush()
         self.assertEqual(timeouts[0], 0, "lockstep timeouts fired")
         for r in (r_fl, r_sta):
-            self.assertGreater(r["samples"], 0.95 * (END - ONSET) * 500)
+            self.assertGreater(r["samples"], 0.999 * (END - ONSET) * 500)  # every state answered: 10001
             self.assertLess(r["before"], 0.01)  # the mismatch had settled
         self.assertLess(r_sta["peak"], 0.03)
         self.assertLessEqual(r_sta["back_onset"], 3.0)
