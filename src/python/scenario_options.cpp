@@ -234,14 +234,7 @@ TrialRanges toTrialRanges(const py::dict& ranges, const std::string& what) {
   return r;
 }
 
-ScenarioOptions sweepDefaults() {
-  ScenarioOptions so;  // batch_main.cpp, `sweep`
-  so.pushes_file = "none";
-  so.duration = 10.0;
-  so.start_hovering = true;
-  so.tare_at = 2.5;
-  return so;
-}
+ScenarioOptions sweepDefaults() { return batch::sweepScenarioDefaults(); }  // the CLI's own
 
 }  // namespace python
 }  // namespace aerial_phri

@@ -57,7 +57,7 @@ def test_values_are_full_precision_and_typed(three):
     r = three[1]
     assert r["run"] == 1 and r["seed"] == 8  # seed + run
     assert isinstance(r["run"], int) and isinstance(r["compliant"], bool) and isinstance(r["tared"], bool)
-    assert r["tared"], "the observer tared at 2.5 s before the push"
+    assert r["tared"], "the observer tared at 4 s before the push"
     assert 0.5 <= r["force_N"] <= 2.0 and 4.0 <= r["push_start_s"] <= 4.2
     assert abs(math.hypot(r["dir_x"], r["dir_y"], r["dir_z"]) - 1.0) < 1e-12
     # A printed CSV value has 4-6 decimals; the dict keeps the double (more digits than that).

@@ -105,6 +105,15 @@ TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run
   return r;
 }
 
+ScenarioOptions sweepScenarioDefaults() {
+  ScenarioOptions so;
+  so.pushes_file = "none";
+  so.duration = 11.0;
+  so.start_hovering = true;
+  so.tare_at = 4.0;
+  return so;
+}
+
 void writeTrialCsv(std::ostream& out, const std::vector<TrialResult>& results) {
   out << "run,seed,compliant,model_scale,force_N,dir_x,dir_y,dir_z,point_x_m,point_y_m,point_z_m,push_start_s,"
          "push_duration_s,peak_deviation_m,displacement_m,f_over_k_m,displacement_over_f_over_k,recovery_time_s,"
