@@ -80,7 +80,7 @@ def trial_columns():
 
 def sweep_defaults():
     """The ScenarioOptions run_trials starts from (the sweep CLI's: hovering, no scenario pushes,
-    11 s, tare at 4 s); pkg_dir filled with package_dir()."""
+    12 s, tare at 4 s); pkg_dir filled with package_dir()."""
     d = dict(_core.sweep_option_defaults())
     d["pkg_dir"] = package_dir()
     return d

@@ -7,9 +7,9 @@ import pytest
 import aerial_phri
 
 # Short trials (6 s: the tare at 2.5 s completes after its 1 s window, the push of 1-1.5 s from 4 s) so three of them cost ~2 s of CPU.
-OPTIONS = {"duration": 6.0}
-RANGES = {"force": (0.5, 2.0), "push_start": (4.0, 4.2), "push_duration": (1.0, 1.5), "seed": 7}
-CLI = ["--duration", "6", "--force", "0.5:2", "--push-start", "4:4.2", "--push-duration", "1:1.5",
+OPTIONS = {"duration": 8.0}
+RANGES = {"force": (0.5, 2.0), "push_start": (5.1, 5.3), "push_duration": (1.0, 1.5), "seed": 7}
+CLI = ["--duration", "8", "--force", "0.5:2", "--push-start", "5.1:5.3", "--push-duration", "1:1.5",
        "--sweep-seed", "7"]
 
 
@@ -57,8 +57,8 @@ def test_values_are_full_precision_and_typed(three):
     r = three[1]
     assert r["run"] == 1 and r["seed"] == 8  # seed + run
     assert isinstance(r["run"], int) and isinstance(r["compliant"], bool) and isinstance(r["tared"], bool)
-    assert r["tared"], "the observer tared at 4 s before the push"
-    assert 0.5 <= r["force_N"] <= 2.0 and 4.0 <= r["push_start_s"] <= 4.2
+    assert r["tared"], "the observer tared at 4-5 s, before the push"
+    assert 0.5 <= r["force_N"] <= 2.0 and 5.1 <= r["push_start_s"] <= 5.3
     assert abs(math.hypot(r["dir_x"], r["dir_y"], r["dir_z"]) - 1.0) < 1e-12
     # A printed CSV value has 4-6 decimals; the dict keeps the double (more digits than that).
     assert r["force_N"] != round(r["force_N"], 6)

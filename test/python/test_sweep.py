@@ -11,7 +11,7 @@ import pytest
 from aerial_phri import sweep
 
 # Short trials (hover, tare called at 2.5 s, a push of 1 s from 3.6-4 s, 7 s of sim).
-SHORT = dict(options={"duration": 7.0}, ranges={"push_start": (3.6, 4.0), "push_duration": (1.0, 1.0)})
+SHORT = dict(options={"duration": 8.5}, ranges={"push_start": (5.1, 5.5), "push_duration": (1.0, 1.0)})
 
 
 def test_unknown_range_parameter_is_named():
@@ -122,8 +122,8 @@ def test_another_study_in_the_same_directory_is_refused(tmp_path):
 
 def test_rows_are_the_batch_runner_columns_and_a_sampled_setting_acts(tmp_path):
     # the stiffness sampled per trial: the steady displacement follows F/K with each trial's own K
-    study = sweep.Study(trials=6, seed=4, task_size=6, options={"duration": 9.0},
-                        ranges={"push_start": (3.6, 3.6), "push_duration": (3.0, 3.0), "force": (2.0, 2.0),
+    study = sweep.Study(trials=6, seed=4, task_size=6, options={"duration": 10.5},
+                        ranges={"push_start": (5.1, 5.1), "push_duration": (3.0, 3.0), "force": (2.0, 2.0),
                                 "direction": "horizontal"},
                         sample={"admittance/stiffness": sweep.Uniform(15, 60, template=["x", "x", "x", 2, 2, 2])})
     df = sweep.run(study, str(tmp_path / "k"), workers=0, progress=False)

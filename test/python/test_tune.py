@@ -11,8 +11,8 @@ import pytest
 
 from aerial_phri import sweep, tune
 
-BASE = dict(trials=4, seed=5, task_size=2, options={"duration": 8.0},
-            ranges={"push_start": (3.6, 4.0), "push_duration": (1.5, 1.5), "force": (1.5, 2.5),
+BASE = dict(trials=4, seed=5, task_size=2, options={"duration": 9.5},
+            ranges={"push_start": (5.1, 5.5), "push_duration": (1.5, 1.5), "force": (1.5, 2.5),
                     "direction": "horizontal"})
 
 

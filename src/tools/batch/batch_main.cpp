@@ -40,7 +40,7 @@ const char* kUsage =
     "  --observer MODE        momentum | acceleration | none (momentum)\n"
     "  --admittance BOOL      (true)      --compliant BOOL (true)\n"
     "  --disturbance-feedback BOOL (true) --model-scale X (0.9; sweep: sampled, see below)\n"
-    "  --noise BOOL (true)    --seed N (noise seed, 1)    --duration S (42; sweep: 11)\n"
+    "  --noise BOOL (true)    --seed N (noise seed, 1)    --duration S (42; sweep: 12)\n"
     "  --hover BOOL           start hovering at 1 m, armed, timeline a hold (sweep: true)\n"
     "  --tare-at S            call the observer's tare at S s (sweep: 4; run: never)\n"
     "  --envelope-fit BOOL    fit the timeline to the rotor envelope as the trajectory player does\n"
@@ -60,7 +60,7 @@ const char* kUsage =
     "depend on the thread count):\n"
     "  --runs N (100)  --threads N (all cores)  --out FILE.csv\n"
     "  --force MIN:MAX (0.5:3 N)  --direction sphere|horizontal (sphere)  --point-radius R (0 m)\n"
-    "  --push-start MIN:MAX (4.5:5 s)  --push-duration MIN:MAX (2.5:2.5 s)  --model-scale MIN:MAX (0.97:1.03)\n"
+    "  --push-start MIN:MAX (5:5.5 s)  --push-duration MIN:MAX (2.5:2.5 s)  --model-scale MIN:MAX (0.97:1.03)\n"
     "  --sweep-seed N (1): run i uses push seed N + i and noise seed N + i\n";
 
 // Bounds of the whole-number options: a sweep holds every result in memory (about 100 bytes a run),
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
   size_t runs = 100;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::string out_path, trace_path;
-  if (is_sweep) so = sweepScenarioDefaults();  // push_trial.h, shared with the Python API
+  if (is_sweep) so = sweepScenarioDefaults(so);  // push_trial.h, shared with the Python API
   try {
     for (int i = 2; i < argc; ++i) {
       const std::string key = argv[i];

@@ -105,10 +105,9 @@ TrialResult runTrial(const Scenario& base, const TrialRanges& ranges, size_t run
   return r;
 }
 
-ScenarioOptions sweepScenarioDefaults() {
-  ScenarioOptions so;
+ScenarioOptions sweepScenarioDefaults(ScenarioOptions so) {
   so.pushes_file = "none";
-  so.duration = 11.0;
+  so.duration = 12.0;
   so.start_hovering = true;
   so.tare_at = 4.0;
   return so;

@@ -38,7 +38,7 @@ struct TrialRanges {
   Range force{0.5, 3.0};          ///< |F|, N
   std::string direction = "sphere";  ///< sphere: uniform on the unit sphere; horizontal: in x-y
   double point_radius = 0.0;      ///< application point uniform in a ball of this radius, m, body
-  Range push_start{4.5, 5.0};     ///< s (after sweepScenarioDefaults' tare at 4 s)
+  Range push_start{5.0, 5.5};     ///< s (after sweepScenarioDefaults' tare: 4 s + its 1 s window)
   Range push_duration{2.5, 2.5};  ///< s
   Range model_scale{0.97, 1.03};  ///< controller / observer model vs the URDF (mass and inertia)
   uint64_t seed = 1;              ///< run i: parameters from seed + i, noise seed seed + i
@@ -60,10 +60,10 @@ struct TrialResult {
 
 /// The scenario of a sweep trial (`aerial_phri_batch sweep`, Python run_trials and the Dask sweep
 /// start from it): no scripted pushes, hovering at 1 m from t = 0, the observer's `tare` at 4 s,
-/// 11 s in all. The tare waits for the estimate to settle after the hovering start: at 2.5 s the
+/// 12 s in all, over `base` (its package directory kept). The tare waits for the estimate to settle after the hovering start: at 2.5 s the
 /// observer's tare/max_change_force guard (0.1 N between the halves of its window) refuses it
 /// (0.24 N measured) -- the sweep tared there only while the batch runner ignored that guard.
-ScenarioOptions sweepScenarioDefaults();
+ScenarioOptions sweepScenarioDefaults(ScenarioOptions base = ScenarioOptions());
 
 /// Samples run `run`'s parameters from `ranges`, runs it on `base` (loaded once with
 /// loadScenario; hovering, no pushes of its own) and measures it.
