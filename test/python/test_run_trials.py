@@ -62,7 +62,7 @@ def test_values_are_full_precision_and_typed(three):
     assert abs(math.hypot(r["dir_x"], r["dir_y"], r["dir_z"]) - 1.0) < 1e-12
     # A printed CSV value has 4-6 decimals; the dict keeps the double (more digits than that).
     assert r["force_N"] != round(r["force_N"], 6)
-    assert r["sim_time_s"] == pytest.approx(6.0)
+    assert r["sim_time_s"] == pytest.approx(OPTIONS["duration"])
 
 
 @pytest.mark.parametrize("options, ranges, runs, message", [
