@@ -68,7 +68,7 @@ class SweepError(ValueError):
 
 
 # ------------------------------------------------------------------------------------------------
-# Trials: the batch runner's runTrial for a set of run indices (issue 20's Python API; the study
+# Trials: the batch runner's runTrial for a set of run indices (the Python API; the study
 # machinery below calls run_trials once per task and set of sampled settings)
 
 

@@ -16,7 +16,7 @@ def hexa():
 
 
 def test_vehicle_model_from_urdf(hexa):
-    # DESIGN.md, Table 5.2 (seed 000): 2.925 kg, diag(0.099, 0.098, 0.191)
+    # Rajappa's thesis, Table 5.2 (the tilted hexarotor): 2.925 kg, diag(0.099, 0.098, 0.191)
     assert hexa.mass == 2.925 and np.allclose(np.diag(hexa.inertia), [0.099, 0.098, 0.191])
     assert hexa.n_rotors == 6 and hexa.allocation_matrix.shape == (6, 6)
     A = hexa.allocation_matrix
@@ -27,13 +27,13 @@ def test_vehicle_model_from_urdf(hexa):
         assert np.allclose(A[3:, i], np.cross(p, kf * a) - s * km * a, rtol=0, atol=1e-15)
     c = hexa.controllability()
     assert c["rank"] == 6 and c["fully_actuated"]
-    print("cond([F; H]) %.3f (DESIGN.md: 5.41)" % c["condition_allocation"])
+    print("cond([F; H]) %.3f (the design figure: 5.41)" % c["condition_allocation"])
     assert c["condition_allocation"] == pytest.approx(5.41, abs=0.01)
     h = hexa.hover()
-    assert h["feasible"] and np.allclose(h["omega"], 412.088, atol=1e-3)  # DESIGN.md: hover ~412 rad/s
+    assert h["feasible"] and np.allclose(h["omega"], 412.088, atol=1e-3)  # the design figure: hover ~412 rad/s
     assert np.allclose(hexa.wrench(h["omega"]), [0, 0, hexa.mass * G, 0, 0, 0], atol=1e-9)
     env = hexa.hover_wrench_envelope()
-    # DESIGN.md: lateral force at hover +-0.25 g in x, -0.43...+0.22 g in y
+    # the design figures: lateral force at hover +-0.25 g in x, -0.43...+0.22 g in y
     assert env["fx"][1] / (hexa.mass * G) == pytest.approx(0.25, abs=0.005)
     assert env["fy"][0] / (hexa.mass * G) == pytest.approx(-0.43, abs=0.005)
     assert env["fy"][1] / (hexa.mass * G) == pytest.approx(0.22, abs=0.005)
