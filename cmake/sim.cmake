@@ -33,7 +33,8 @@ add_library(aerial_phri_sim_node_lib STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_inputs.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_messages.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/multirotor_sim_messages.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/simulator/publisher_watch.cpp)
 target_link_libraries(aerial_phri_sim_node_lib PUBLIC aerial_phri_sim aerial_phri_ros ${catkin_LIBRARIES})
 set_target_properties(aerial_phri_sim_node_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(aerial_phri_sim_node_lib ${PROJECT_NAME}_generate_messages_cpp)

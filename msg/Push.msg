@@ -6,8 +6,9 @@
 # force          : N, in header.frame_id.
 # torque         : N m, in header.frame_id (a pure couple, in addition to point x force).
 # point          : m, application point in the body frame (base_link, from the CoM).
-# duration       : s. > 0: acts that long; == 0: held until the next Push replaces it.
-#                  A zero wrench releases. Negative is rejected.
+# duration       : s. > 0: acts that long; == 0: held until the next Push of the same publisher
+#                  replaces it, or until that publisher is gone (exited, stopped, killed): a hand
+#                  that left lets go. A zero wrench releases. Negative is rejected.
 Header header
 geometry_msgs/Vector3 force
 geometry_msgs/Vector3 torque

@@ -71,6 +71,29 @@ void PushSchedule::add(const Push& push, const std::string& source) {
   list.insert(it, e);
 }
 
+bool PushSchedule::letGo(const std::string& source, int64_t t_ns) {
+  const auto it = sources_.find(source);
+  if (it == sources_.end()) return false;
+  std::vector<Entry>& list = it->second;
+  const Entry* current = inForce(list, t_ns);
+  bool released = false;
+  for (Entry& e : list) {
+    if (e.push.duration_ns != 0 || e.push.isZero() || e.beyond_stroke) continue;  // not held
+    // Only the push in force now or one still to come was holding anything; an earlier held push
+    // that a later one replaced is history (wrenchAt drops it).
+    if (&e == current || e.push.start_ns > t_ns) released = true;
+    if (e.push.start_ns < t_ns) {
+      e.push.duration_ns = t_ns - e.push.start_ns;  // > 0: it ends at t_ns
+    } else {
+      // Not started yet: it becomes a release at its start, so it still ends what it would have
+      // replaced there (erasing it would bring an earlier timed push of the source back).
+      e.push.force.setZero();
+      e.push.torque.setZero();
+    }
+  }
+  return released;
+}
+
 const PushSchedule::Entry* PushSchedule::inForce(const std::vector<Entry>& list, int64_t t_ns) {
   const Entry* current = nullptr;
   for (const Entry& e : list) {

@@ -248,6 +248,51 @@ TEST(SimPushSchedule, OneSourceKeepsTheOldSemantics) {
   EXPECT_EQ(s.size(), 1u);
 }
 
+// --- a hand that left lets go --------------------------------------------------------------------
+
+TEST(SimPushSchedule, AHandThatLeftLetsGoOfWhatItHoldsButTimedPushesRunOut) {
+  PushSchedule s;
+  s.add(push(100, 0, Eigen::Vector3d(1, 0, 0)), "/alice");    // held
+  s.add(push(100, 400, Eigen::Vector3d(0, 2, 0)), "/bob");    // timed: 100..500
+  s.add(push(100, 0, Eigen::Vector3d(0, 0, 3)), "/carol");    // held, stays
+  EXPECT_EQ(s.wrenchAt(200, kI, kOrigin).force_B, Eigen::Vector3d(1, 2, 3));
+  EXPECT_TRUE(s.letGo("/alice", 250));   // alice's publisher left at 250
+  EXPECT_FALSE(s.letGo("/bob", 250));    // nothing held: bob's push keeps its duration
+  EXPECT_FALSE(s.letGo("/nobody", 250));
+  EXPECT_EQ(s.wrenchAt(249, kI, kOrigin).force_B, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(s.wrenchAt(250, kI, kOrigin).force_B, Eigen::Vector3d(0, 2, 3));  // alice's ends exactly there
+  EXPECT_EQ(s.wrenchAt(499, kI, kOrigin).force_B, Eigen::Vector3d(0, 2, 3));
+  EXPECT_EQ(s.wrenchAt(500, kI, kOrigin).force_B, Eigen::Vector3d(0, 0, 3));  // bob's ran out as scheduled
+  EXPECT_EQ(s.activeAt(500, "/alice"), nullptr);
+  EXPECT_FALSE(s.letGo("/alice", 600));  // let go once: nothing left to release
+}
+
+TEST(SimPushSchedule, LettingGoEndsPendingHeldPushesWithoutBringingBackWhatTheyReplace) {
+  PushSchedule s;
+  s.add(push(100, 1000, Eigen::Vector3d(1, 0, 0)), "/dave");  // timed 100..1100
+  s.add(push(300, 0, Eigen::Vector3d(0, 1, 0)), "/dave");     // held from 300: replaces it there
+  EXPECT_EQ(s.wrenchAt(200, kI, kOrigin).force_B, Eigen::Vector3d(1, 0, 0));
+  EXPECT_TRUE(s.letGo("/dave", 200));  // left before its held push started
+  EXPECT_EQ(s.wrenchAt(299, kI, kOrigin).force_B, Eigen::Vector3d(1, 0, 0));  // the timed one runs on ...
+  EXPECT_EQ(s.wrenchAt(300, kI, kOrigin).force_B.norm(), 0.0);  // ... until the held one would have replaced it
+  EXPECT_EQ(s.wrenchAt(900, kI, kOrigin).force_B.norm(), 0.0);
+  // A held push starting exactly when the hand leaves acts not at all, and the one it replaced
+  // (timed, still running) does not come back either.
+  PushSchedule t;
+  t.add(push(0, 1000, Eigen::Vector3d(1, 0, 0)), "/erin");
+  t.add(push(500, 0, Eigen::Vector3d(0, 1, 0)), "/erin");
+  EXPECT_EQ(t.wrenchAt(400, kI, kOrigin).force_B.x(), 1.0);
+  EXPECT_TRUE(t.letGo("/erin", 500));
+  EXPECT_EQ(t.wrenchAt(500, kI, kOrigin).force_B.norm(), 0.0);
+  // A held push the stroke already stopped holds nothing.
+  PushSchedule u;
+  u.setContactStroke(0.5);
+  u.add(push(0, 0, Eigen::Vector3d(1, 0, 0)), "/fay");
+  u.wrenchAt(0, kI, kOrigin);
+  EXPECT_EQ(u.wrenchAt(2, kI, Eigen::Vector3d(0.6, 0, 0)).force_B.norm(), 0.0);  // beyond the stroke
+  EXPECT_FALSE(u.letGo("/fay", 3));
+}
+
 // --- with the physics ---------------------------------------------------------------------------
 
 TEST(SimPushSchedule, InTheWorldAPushDrivenBeyondItsStrokeStops) {

@@ -72,6 +72,7 @@
 #include "aerial_phri/sim/rotor_command_queue.h"
 #include "lockstep/lockstep_topic.h"
 #include "multirotor_sim_any_stamped.h"
+#include "publisher_watch.h"
 
 namespace aerial_phri {
 
@@ -166,6 +167,12 @@ class MultirotorSim {
   int checkAnswer(Participant& p, const std::string& publisher, int64_t stamp_ns);
   /// A push from the publisher node of `ev` (its source: it replaces only that source's push).
   void onPush(int vehicle, const ros::MessageEvent<aerial_phri::Push const>& ev);
+  /// Watches `source`, the publisher of a held push on vehicle vi's push topic (push_watch_).
+  void watchPushSource(int vehicle, const std::string& source);
+  /// A held push lasts while its publisher runs: the source of a held push is watched (push_watch_);
+  /// once gone, its held pushes end at the sim time of the open period (PushSchedule::letGo). Runs
+  /// on the loop thread (posted to queue_ by the watch's thread).
+  void onPublisherGone(const std::string& topic, const std::string& node, const std::string& why);
   /// Tells the user about pushes that stopped acting (beyond the contact stroke), after a period.
   void reportPushEvents();
   /// Publishes on <vehicle>/push/applied (AppliedPush.msg).
@@ -195,6 +202,8 @@ class MultirotorSim {
 
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue queue_;
+  /// Watches the publishers of held pushes (declared after queue_: stops before it goes).
+  std::unique_ptr<PublisherWatch> push_watch_;
   std::unique_ptr<sim::OdeWorld> world_;
   sim::WorldParams world_params_;
   /// Per vehicle: push limits and contact stroke (vehicles[i]/push/..., else derived from the

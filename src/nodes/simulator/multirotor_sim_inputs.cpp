@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
+#include <utility>
+
+#include <boost/make_shared.hpp>
 
 #include "common/log_throttle.h"
 #include "multirotor_sim.h"
@@ -158,10 +162,50 @@ void MultirotorSim::onPush(int vi, const ros::MessageEvent<aerial_phri::Push con
   p.start_ns = stampToNs(m.header.stamp);
   p.duration_ns = secondsToNs(m.duration);
   world_->pushes(vi).add(p, source);
+  // A held push lasts while its hand is there: once its publisher is gone, it lets go.
+  if (p.duration_ns == 0 && !p.isZero()) watchPushSource(vi, source);
   // It acts from its stamp, or from now if that has passed (PushSchedule: the latest started push
   // of its source), until its duration ends.
   publishApplied(vi, source, "accepted", frame.empty() ? "world" : frame, &m, std::max(p.start_ns, world_->timeNs()),
                  p.duration_ns > 0 ? p.start_ns + p.duration_ns : 0);
+}
+
+namespace {
+/// Runs a function on the queue it is added to (the loop thread's, for the watch's findings).
+class PostedCall : public ros::CallbackInterface {
+ public:
+  explicit PostedCall(std::function<void()> f) : f_(std::move(f)) {}
+  CallResult call() override {
+    f_();
+    return Success;
+  }
+
+ private:
+  std::function<void()> f_;
+};
+}  // namespace
+
+void MultirotorSim::watchPushSource(int vi, const std::string& source) {
+  if (!push_watch_) {
+    push_watch_ = std::make_unique<PublisherWatch>(
+        [this](const std::string& topic, const std::string& node, const std::string& why) {
+          queue_.addCallback(boost::make_shared<PostedCall>([this, topic, node, why] { onPublisherGone(topic, node, why); }));
+        });
+  }
+  push_watch_->watch(io_[vi].push.getTopic(), source);
+}
+
+void MultirotorSim::onPublisherGone(const std::string& topic, const std::string& node, const std::string& why) {
+  for (size_t i = 0; i < io_.size(); ++i) {
+    if (io_[i].push.getTopic() != topic) continue;
+    // The open period's sim time: the state of t_k is out, physics has not stepped past it.
+    const int64_t t = world_->timeNs();
+    if (!world_->pushes(static_cast<int>(i)).letGo(node, t)) return;  // it had released already
+    publishApplied(static_cast<int>(i), node, "publisher_left", "world", nullptr, t, 0);
+    ROS_INFO("multirotor_sim: %s/push from %s let go at t = %.3f s: its publisher %s; a held push (duration 0) lasts "
+             "while its publisher runs", io_[i].name.c_str(), node.c_str(), 1e-9 * t, why.c_str());
+    return;
+  }
 }
 
 void MultirotorSim::publishApplied(int vi, const std::string& source, const char* event, const std::string& frame,
