@@ -285,7 +285,7 @@ class Study:
         return range(task * self.task_size, min(self.trials, (task + 1) * self.task_size))
 
     def scenario_options(self) -> Dict[str, Any]:
-        o = sweep_defaults()  # aerial_phri_batch sweep's (hovering, tare at 2.5 s, 10 s) and pkg_dir here
+        o = sweep_defaults()  # aerial_phri_batch sweep's (hovering, tare at 4 s, 12 s) and pkg_dir here
         o.update(self.options)
         o["overrides"] = dict(self.options.get("overrides", {}))
         return o

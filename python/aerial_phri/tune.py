@@ -257,10 +257,10 @@ def plot_tuning(table: pd.DataFrame, params: Sequence[str], path: str, title: st
 
 
 def example_base(pushes: int = 40, seed: int = 7, task_size: int = 10) -> _sweep.Study:
-    """The worked example's pushes: hovering, tare at 2.5 s, a horizontal push of 0.5-3 N held 5 s
-    from 3.6-4 s (after the tare's 1 s window), 13 s of sim (4 s after the release)."""
-    return _sweep.Study(trials=pushes, seed=seed, task_size=task_size, options={"duration": 13.0},
-                        ranges={"force": (0.5, 3.0), "direction": "horizontal", "push_start": (3.6, 4.0),
+    """The worked example's pushes: hovering, tare at 4 s (the sweep's), a horizontal push of 0.5-3 N
+    held 5 s from 5-5.5 s (after the tare's 1 s window), 14.5 s of sim (4 s after the latest release)."""
+    return _sweep.Study(trials=pushes, seed=seed, task_size=task_size, options={"duration": 14.5},
+                        ranges={"force": (0.5, 3.0), "direction": "horizontal", "push_start": (5.0, 5.5),
                                 "push_duration": (5.0, 5.0)})
 
 
