@@ -43,6 +43,11 @@ fi
 set +u; source "$build_dir/devel/setup.bash"; set -u
 export ROS_HOME="${ROS_HOME:-$(mktemp -d /tmp/aerial_phri_ros_home.XXXXXX)}"
 export ROS_LOG_DIR="$ROS_HOME/log"
+# The rostests' time-limit attributes (hang guards, in wall time) scale with this: an instrumented
+# process runs several times slower (ASan about 2-4x, TSan 5-15x), so the normal limits would stop
+# flights that are only slow. The lockstep tests' results are in sim time and do not change.
+if [ "$mode" = address ]; then default_scale=4; else default_scale=8; fi
+export AERIAL_PHRI_TEST_TIME_SCALE=${AERIAL_PHRI_TEST_TIME_SCALE:-$default_scale}
 reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
 # Every instrumented process (our nodes and gtests; the nodelet manager through the preloading
 # wrapper the build puts in lib/nodelet/) writes its reports to $reports/<kind>.<exe>.<pid>.
