@@ -114,7 +114,8 @@ class PushSchedule {
   BodyWrench wrenchAt(int64_t t_ns, const Eigen::Matrix3d& R_W_B, const Eigen::Vector3d& p_W);
 
   /// The source's hand left (its publisher is gone): its held pushes (duration 0) end at t_ns, and
-  /// those starting after t_ns are dropped; its pushes with a duration keep it (what a hand
+  /// those starting at or after t_ns never act (each becomes a release at its start, so it still
+  /// ends what it would have replaced there); its pushes with a duration keep it (what a hand
   /// scheduled for a time runs out as scheduled). Returns true if a held push with a non-zero
   /// wrench, not stopped by the stroke, was in force or pending at t_ns (something was let go).
   bool letGo(const std::string& source, int64_t t_ns);
