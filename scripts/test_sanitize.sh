@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test suite under the sanitizers (docs/testing.md), called by scripts/test.sh --sanitize=MODE:
-#   bash scripts/test.sh --sanitize=address [CTEST_ARGS...]   # ASan + UBSan, every test
+#   bash scripts/test.sh --sanitize=address [CTEST_ARGS...]   # ASan + UBSan, every test but the real-time flights
 #   bash scripts/test.sh --sanitize=thread  [CTEST_ARGS...]   # TSan, the threaded subset below
 # Builds the whole tree (core, nodes, nodelets, tests) with AERIAL_PHRI_SANITIZE=MODE into
 # build_asan/ install_asan/ log_asan/ (build_tsan/ ... for thread), so the normal build is untouched,
@@ -26,6 +26,14 @@ ctest_args=("$@")
 # unit tests, and the batch runner's worker threads (batch_*).
 tsan_subset='executor_identical|lockstep_topic|lockstep_stamped_buffer|sim_lockstep_barrier|haptic_identical|state_source_nodelets|sim_participants|admittance_faults|batch_'
 if [ "$mode" = thread ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-R "$tsan_subset"); fi
+# ASan: every test but the three real-time flights (the simulator on the wall clock, nothing
+# awaited). Instrumented, the controller cannot keep the control rate (the free-running one
+# answered 131 of 500 states per second under ASan and the blind failsafe's open-loop descent then
+# flipped the vehicle): a different flight, not a memory error. The watchdogs and the blind
+# failsafe run under ASan in the controller participant's unit tests; the free-running path (state
+# ages) only in these flights, i.e. not under ASan.
+realtime_flights='watchdog_blind|reference_killed_realtime'
+if [ "$mode" = address ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-E "$realtime_flights"); fi
 supp_dir=$PWD/scripts/sanitize
 
 build_dir=build_$sfx/aerial_phri
