@@ -5,6 +5,7 @@ Super-twisting: peak deviation < 3 cm, back within 1 cm within 3 s of onset and 
 beats feedback linearization (shipped gains) on peak deviation and on the integral of position
 error over the window [10 s, 30 s]. Errors are |p(t_k) - p_ref(t_k)| with the reference stamped
 t_k. Every figure is printed."""
+import os
 import math
 import sys
 import time
@@ -83,7 +84,7 @@ class RobustnessTest(unittest.TestCase):
             m.force.y = FORCE_Y
             m.duration = HOLD
             track.push.publish(m)
-        while rospy.Time.now().to_sec() < END + 0.1 and time.time() < deadline + 120.0:
+        while rospy.Time.now().to_sec() < END + 0.1 and time.time() < deadline + 120.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.01)
         time.sleep(0.5)  # the last messages
         r_fl, r_sta = score(fl.errors()), score(sta.errors())

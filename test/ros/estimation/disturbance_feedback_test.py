@@ -47,7 +47,7 @@ class DisturbanceFeedbackTest(unittest.TestCase):
         end = step["t"] + step["duration"] + 0.5
         wall0 = time.time()
         while not rospy.is_shutdown() and min(r.now() for r in recs.values()) < end and \
-                time.time() < wall0 + 280.0:
+                time.time() < wall0 + 280.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         time.sleep(0.3)
         res = {}

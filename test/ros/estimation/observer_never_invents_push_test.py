@@ -187,7 +187,7 @@ class NeverInventsPush(unittest.TestCase):
     def test_never_invents_push(self):
         wall0 = time.time()
         end = self.tare_force + 0.5
-        while not rospy.is_shutdown() and self.last_stamp < end and time.time() < wall0 + 400:
+        while not rospy.is_shutdown() and self.last_stamp < end and time.time() < wall0 + 400 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.1)
         time.sleep(0.5)
         with self.lock:

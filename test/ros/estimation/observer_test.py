@@ -64,7 +64,7 @@ class ObserverTest(unittest.TestCase):
         quiet = [t_push + quiet[0], t_push + quiet[1]]
         end = max([p["t"] + p["duration"] for p in pushes] + [quiet[1]])
         wall0 = time.time()
-        while not rospy.is_shutdown() and rec.now() < end + 0.1 and time.time() < wall0 + 170.0:
+        while not rospy.is_shutdown() and rec.now() < end + 0.1 and time.time() < wall0 + 170.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         time.sleep(0.3)
         _, data = rec.snapshot()

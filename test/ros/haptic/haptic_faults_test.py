@@ -7,6 +7,7 @@ test publishes haptic/wrench_desired (world) for each state: from 6 s a valid 1 
 a named warning, never moves the vehicle wildly): in each bad phase (scored over its last 0.5 s)
 the hand feels < 0.2 N (zero rendered; the grip's own spring-damper transient decays), the vehicle
 stays within 5 cm of its hold point (where the hand held it over [9.5, 10] s). No lockstep timeout."""
+import os
 import math
 import threading
 import time
@@ -75,7 +76,7 @@ def norm(v):
 class HapticFaultsTest(unittest.TestCase):
     def test_faults(self):
         rec = Faults()
-        deadline = time.time() + 200.0
+        deadline = time.time() + 200.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while not rospy.is_shutdown() and time.time() < deadline:
             with rec.lock:
                 if rec.odom and max(rec.odom) * 1e-9 >= END:

@@ -9,6 +9,7 @@ window. Requirements, each printed beside its measurement:
    (the noise floor: attitude noise 2 mrad);
  - no "the hand let go" from the controller while the hand holds (/rosout), zero events;
  - no lockstep timeout."""
+import os
 import math
 import threading
 import time
@@ -72,7 +73,7 @@ class HapticHold(unittest.TestCase):
         late = [float(x) for x in rospy.get_param("~late")]
         late_max = float(rospy.get_param("~late_max"))
         rec = Rec(ns)
-        deadline = time.time() + 480.0
+        deadline = time.time() + 480.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while rec.now() < hold[1] + 0.2 and time.time() < deadline and not rospy.is_shutdown():
             time.sleep(0.1)
         time.sleep(1.0)  # the last /rosout lines

@@ -22,6 +22,7 @@ hand's displacement (wall: beyond the plane), within 10 %. Released, the vehicle
 the controller sees the hand let go (its accelerometer no longer feels the hand's reaction) and
 hovers where it was let go: tilt < 0.3 rad throughout, displacement from the release point below
 ~release_max_displacement, at rest over the last second. No lockstep timeout. Every figure is printed beside its requirement."""
+import os
 import math
 import threading
 import time
@@ -128,7 +129,7 @@ class HapticTest(unittest.TestCase):
         ns = "/" + rospy.get_param("~ns").strip("/")
         P = [float(x) for x in rospy.get_param("~handle_point")]
         rec = Recorder(ns)
-        deadline = time.time() + 240.0
+        deadline = time.time() + 240.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while rec.now() < END and time.time() < deadline and not rospy.is_shutdown():
             time.sleep(0.05)
         with rec.lock:

@@ -99,7 +99,7 @@ class HapticReportTest(unittest.TestCase):
             Person()
         out_dir = rospy.get_param("~output_dir")
         stem = os.path.join(out_dir, "hex_haptic_wall_feedback_linearization")
-        deadline = time.time() + 400
+        deadline = time.time() + 400 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and not os.path.exists(stem + "_report.json"):
             time.sleep(0.5)
         self.assertTrue(os.path.exists(stem + "_report.json"), "the report wrote no %s_report.json" % stem)

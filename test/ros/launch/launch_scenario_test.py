@@ -149,7 +149,7 @@ class LaunchScenario(unittest.TestCase):
         """Waits for the report's summary (written after its bag is closed) and returns the bag."""
         out_dir = rospy.get_param("~output_dir")
         stem = os.path.join(out_dir, "%s_%s" % (ns.strip("/"), title))
-        deadline = time.time() + 400
+        deadline = time.time() + 400 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and not os.path.exists(stem + "_report.json"):
             time.sleep(0.5)
         self.assertTrue(os.path.exists(stem + "_report.json"), "the report wrote no %s_report.json" % stem)
@@ -157,7 +157,7 @@ class LaunchScenario(unittest.TestCase):
 
     def report_files(self, names):
         out_dir = rospy.get_param("~output_dir")
-        deadline = time.time() + 120
+        deadline = time.time() + 120 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         missing = names
         while time.time() < deadline:
             missing = [n for n in names if not glob.glob(os.path.join(out_dir, n))]

@@ -84,7 +84,7 @@ class TwoSessionsTest(unittest.TestCase):
 
     def check(self, second):
         sessions = {k: Session(v) for k, v in SESSIONS.items()}
-        deadline = time.time() + 400.0
+        deadline = time.time() + 400.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and min(s.now() for s in sessions.values()) < HOVER_TO:
             self.assertIsNone(second.poll(), "the second roslaunch ended (exit %s)" % second.poll())
             time.sleep(0.2)

@@ -10,6 +10,7 @@ Requirements (issue 16, "Paced lockstep, the default for interactive runs"):
   `armed` once it took off;
 - it says how fast it went: at least one "real-time factor ... (target 1.00)" line per 5 s of wall.
 """
+import os
 import time
 import unittest
 
@@ -34,7 +35,7 @@ class PacedTest(unittest.TestCase):
                          lambda m: modes.append((m.header.stamp.to_sec(), m.mode, m.reason)))
         rospy.Subscriber('/rosout', Log, lambda m: logs.append((m.level, m.name, m.msg)), queue_size=10000)
         stats = None
-        deadline = time.time() + 360.0
+        deadline = time.time() + 360.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and not rospy.is_shutdown():
             try:
                 with open(stats_file) as f:

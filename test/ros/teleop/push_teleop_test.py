@@ -196,7 +196,7 @@ class PushTeleopTest(unittest.TestCase):
                 term.proc.kill()
         t_end = a_mk2.stamp.to_sec() + 0.3
         self.assertLess(t_end, stop_after, "the sequence did not fit in the recorded %.0f s" % stop_after)
-        deadline = time.time() + 120.0
+        deadline = time.time() + 120.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while not self.done and time.time() < deadline:
             time.sleep(0.1)
         self.assertTrue(self.done, "the recorder did not close its bag")
