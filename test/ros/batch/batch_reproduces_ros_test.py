@@ -64,7 +64,7 @@ class BatchReproducesRos(unittest.TestCase):
         # subscriptions that answer the states: the simulator cannot pass t_0 before they are in.
         push = rospy.Publisher(ns + "/push", Push, queue_size=100)
         wall0 = time.time()
-        while push.get_num_connections() == 0 and time.time() - wall0 < 60.0:
+        while push.get_num_connections() == 0 and time.time() - wall0 < 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.01)
         self.assertGreater(push.get_num_connections(), 0, "the simulator does not subscribe to push")
         pushes = sorted(rospy.get_param("~pushes", []), key=lambda e: float(e["t"]))
@@ -85,7 +85,7 @@ class BatchReproducesRos(unittest.TestCase):
         rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
         ack.append(rospy.Publisher(ns + "/recorder/ack", PointStamped, queue_size=100, tcp_nodelay=True))
         wall0 = time.time()
-        while len(ros_odom) < n + 1 and not rospy.is_shutdown() and time.time() - wall0 < 200.0:
+        while len(ros_odom) < n + 1 and not rospy.is_shutdown() and time.time() - wall0 < 200.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         ros_wall = time.time() - wall0
         ros_odom = dict(ros_odom)

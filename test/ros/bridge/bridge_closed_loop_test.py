@@ -30,7 +30,7 @@ class BridgeClosedLoop(unittest.TestCase):
         rospy.Subscriber('/hex/mavlink_bridge/status', String, on_status, queue_size=10)
         rec = Recorder('/hex')
         wall0 = time.time()
-        while not rospy.is_shutdown() and rospy.Time.now().to_sec() < END_TIME and time.time() - wall0 < 75:
+        while not rospy.is_shutdown() and rospy.Time.now().to_sec() < END_TIME and time.time() - wall0 < 75 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         time.sleep(0.6)
         s = [x for x in rec.samples() if 6.0 <= x[0] <= END_TIME]

@@ -229,7 +229,7 @@ class SigningTest(unittest.TestCase):
                                    'key_file:=' + self.key_file], start_new_session=True)
         try:
             wall0 = time.time()
-            while clock[0] < end_time + 0.5 and time.time() - wall0 < 150 and launch.poll() is None:
+            while clock[0] < end_time + 0.5 and time.time() - wall0 < 150 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and launch.poll() is None:
                 time.sleep(0.05)
             self.assertIsNone(launch.poll(), 'the signed closed loop launch ended early')
             time.sleep(0.6)

@@ -73,7 +73,7 @@ class RobustnessTest(unittest.TestCase):
         timeouts = [0]
         rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
         # A push is applied from its header stamp (docs/conventions.md): send it now, stamped t = 10 s.
-        deadline = time.time() + 60.0
+        deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while (fl.push.get_num_connections() == 0 or sta.push.get_num_connections() == 0) and \
                 time.time() < deadline:
             time.sleep(0.01)

@@ -77,7 +77,7 @@ class SixDofTracking(unittest.TestCase):
         # The node sets ~envelope/stretches at load, before it answers the first state.
         key = ns + "/trajectory/envelope/stretches"
         wall0 = time.time()
-        while not rospy.has_param(key) and time.time() - wall0 < 60.0 and not rospy.is_shutdown():
+        while not rospy.has_param(key) and time.time() - wall0 < 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and not rospy.is_shutdown():
             time.sleep(0.05)
         stretches = rospy.get_param(key, None)
         self.assertIsNotNone(stretches, "%s not set: the trajectory node did not check the "

@@ -61,7 +61,7 @@ class TrajectoryRefuses(unittest.TestCase):
         """Starts the node, waits until it has set `key` (its check is done), stops it."""
         p = self.start(ns, timeline_text, params)
         wall0 = time.time()
-        while not rospy.has_param(key) and p.poll() is None and time.time() - wall0 < 20:
+        while not rospy.has_param(key) and p.poll() is None and time.time() - wall0 < 20 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         time.sleep(0.3)
         running = p.poll() is None

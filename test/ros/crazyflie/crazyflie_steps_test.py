@@ -65,7 +65,7 @@ class CrazyflieSteps(unittest.TestCase):
         rospy.Subscriber(ns + '/crazyflie_bridge/status', String, on_status, queue_size=10)
         rec = Recorder(ns)
         wall0 = time.time()
-        while not rospy.is_shutdown() and rospy.Time.now().to_sec() < END_TIME and time.time() - wall0 < 200:
+        while not rospy.is_shutdown() and rospy.Time.now().to_sec() < END_TIME and time.time() - wall0 < 200 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         time.sleep(0.5)
         s = [x for x in rec.samples() if x[0] <= END_TIME]

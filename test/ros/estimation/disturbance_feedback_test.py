@@ -32,7 +32,7 @@ class DisturbanceFeedbackTest(unittest.TestCase):
         vehicles = rospy.get_param("~vehicles")  # ns -> [law, estimator]
         recs = {ns: LockstepRecorder("/" + ns, []) for ns in vehicles}
         pubs = {ns: rospy.Publisher("/%s/push" % ns, Push, queue_size=10) for ns in recs}
-        deadline = time.time() + 60.0
+        deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while any(p.get_num_connections() == 0 for p in pubs.values()) and time.time() < deadline:
             time.sleep(0.01)
         time.sleep(0.2)

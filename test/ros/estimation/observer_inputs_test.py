@@ -49,7 +49,7 @@ class ObserverInputs(unittest.TestCase):
         self.imu = rospy.Publisher("/v/imu", Imu, queue_size=10)
         self.rotors = rospy.Publisher("/v/motor_speed/measured", RotorSpeeds, queue_size=10)
         self.odom = rospy.Publisher("/v/odometry", Odometry, queue_size=10)
-        deadline = time.time() + 30
+        deadline = time.time() + 30 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and (self.odom.get_num_connections() == 0 or
                                           self.imu.get_num_connections() == 0 or
                                           self.rotors.get_num_connections() == 0):

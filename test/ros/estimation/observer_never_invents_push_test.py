@@ -108,7 +108,7 @@ class NeverInventsPush(unittest.TestCase):
         rospy.Subscriber(ns + "/wrench/bias", WrenchStamped, self.on_bias, queue_size=100)
         rospy.Subscriber("/sim/lockstep_timeouts", UInt64, self.on_timeouts, queue_size=10)
         # The gap observer must be connected both ways before the first state is relayed.
-        deadline = time.time() + 60
+        deadline = time.time() + 60 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and (self.gap_odom.get_num_connections() == 0 or
                                           self.gap_rotors.get_num_connections() == 0 or
                                           subs[2].get_num_connections() == 0):
@@ -122,7 +122,7 @@ class NeverInventsPush(unittest.TestCase):
                          buff_size=2 ** 24, tcp_nodelay=True)
         odom = rospy.Subscriber(ns + "/odometry", Odometry, self.on_odom, queue_size=100000,
                                 buff_size=2 ** 24, tcp_nodelay=True)
-        deadline = time.time() + 60
+        deadline = time.time() + 60 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while time.time() < deadline and odom.get_num_connections() == 0:
             time.sleep(0.05)
         time.sleep(0.3)
@@ -130,7 +130,7 @@ class NeverInventsPush(unittest.TestCase):
 
     def send_push(self):
         pub = rospy.Publisher(self.ns + "/push", Push, queue_size=10)
-        deadline = time.time() + 30
+        deadline = time.time() + 30 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.01)
         time.sleep(0.2)

@@ -33,7 +33,7 @@ from flight_test import rms  # noqa: E402  (the control tests' helpers; not edit
 
 def send_pushes(ns, pushes, t0):
     pub = rospy.Publisher(ns + "/push", Push, queue_size=100)
-    deadline = time.time() + 30.0
+    deadline = time.time() + 30.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
     while pub.get_num_connections() == 0 and time.time() < deadline:
         time.sleep(0.01)
     time.sleep(0.2)

@@ -47,7 +47,7 @@ def fly(executor, tmp, stop_after):
                                "bag:=" + bag, "stats_file:=" + stats, "stop_after:=%g" % stop_after],
                               stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
     try:
-        while (bag not in done or not os.path.exists(stats)) and time.time() - wall0 < 75.0 and \
+        while (bag not in done or not os.path.exists(stats)) and time.time() - wall0 < 75.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and \
                 launch.poll() is None and not rospy.is_shutdown():
             time.sleep(0.05)
         wall = time.time() - wall0

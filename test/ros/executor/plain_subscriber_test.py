@@ -51,7 +51,7 @@ class PlainSubscriber(unittest.TestCase):
                                       stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
             wall0 = time.time()
             try:
-                while (not result or not os.path.exists(stats_path)) and time.time() - wall0 < 90.0 and \
+                while (not result or not os.path.exists(stats_path)) and time.time() - wall0 < 90.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and \
                         launch.poll() is None and not rospy.is_shutdown():
                     time.sleep(0.05)
                 time.sleep(0.5)  # the last /rosout lines

@@ -39,7 +39,7 @@ def fly(run, tmp, stop_after):
                                "stop_after:=%g" % stop_after], stdout=log, stderr=subprocess.STDOUT,
                               preexec_fn=os.setsid)
     try:
-        while (bag not in done or not os.path.exists(stats)) and time.time() - wall0 < 130.0 and \
+        while (bag not in done or not os.path.exists(stats)) and time.time() - wall0 < 130.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and \
                 launch.poll() is None and not rospy.is_shutdown():
             time.sleep(0.05)
         wall = time.time() - wall0

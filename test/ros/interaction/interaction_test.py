@@ -31,6 +31,7 @@ land_push (admittance_land_push.test, hexarotor, issue 16 item 4): a 1.5 N world
   (before: 1.243 m). Then a push from 40 s and a `failsafe` published on controller/state at 44 s
   (as the controller would): the reference decays back to the nominal one while the push holds.
 Every figure is printed beside its requirement."""
+import os
 import math
 import sys
 import time
@@ -205,7 +206,7 @@ class InteractionTest(unittest.TestCase):
     def setUp(self):
         self.ns = "/" + rospy.get_param("~ns", "hex").strip("/")
         self.rec = Recorder(self.ns)
-        deadline = time.time() + 60.0
+        deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while self.rec.push_pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.01)
 
@@ -373,7 +374,7 @@ class InteractionTest(unittest.TestCase):
         rec = self.rec
         # A second controller/state publisher, as the controller's own failsafe would publish.
         state_pub = rospy.Publisher(self.ns + "/controller/state", ControllerStatus, queue_size=1, latch=True)
-        deadline = time.time() + 30.0
+        deadline = time.time() + 30.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while state_pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.01)
         rec.push(12.0, 14.0, force=(F, 0, 0))  # held through the landing, released at 26 s

@@ -255,7 +255,7 @@ class LaunchScenario(unittest.TestCase):
             rospy.Subscriber("/hex/joint_states", JointState, lambda m: joints.append(m), queue_size=10)
             hex_ = Vehicle("/hex", ack=False)  # real time: the simulator awaits nobody
             start = time.time()
-            while not hex_.odom and time.time() - start < 60:
+            while not hex_.odom and time.time() - start < 60 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
                 rospy.rostime.wallsleep(0.05)
             self.assertTrue(hex_.odom, "no odometry")
             t_first = min(hex_.odom) * 1e-9

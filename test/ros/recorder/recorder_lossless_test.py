@@ -26,7 +26,7 @@ class RecorderLossless(unittest.TestCase):
         rospy.Subscriber(ns + "/recorder/done", String, lambda m: done.append(m.data))
         rospy.Subscriber("/sim/lockstep_timeouts", UInt64, lambda m: timeouts.__setitem__(0, m.data))
         wall0 = time.time()
-        while not done and not rospy.is_shutdown() and time.time() - wall0 < 100.0:
+        while not done and not rospy.is_shutdown() and time.time() - wall0 < 100.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
             time.sleep(0.05)
         wall = time.time() - wall0
         self.assertTrue(done, "the recorder did not close its bag (recorder/done)")

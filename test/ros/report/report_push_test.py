@@ -53,7 +53,7 @@ def wait_for_report(test):
     path = os.path.join(rospy.get_param("~out"), rospy.get_param("~name") + "_report.json")
     fresh = lambda: os.path.exists(path) and os.path.getmtime(path) >= T_START - 1.0  # noqa: E731
     wall0 = time.time()
-    while not fresh() and not rospy.is_shutdown() and time.time() - wall0 < 240.0:
+    while not fresh() and not rospy.is_shutdown() and time.time() - wall0 < 240.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")):
         time.sleep(0.1)
     test.assertTrue(fresh(), "the report wrote no %s" % path)
     time.sleep(0.2)

@@ -47,7 +47,7 @@ class BadInputTest(unittest.TestCase):
         def policy(t, s):
             if t == 0.0 and 'w' not in hover:
                 hover['w'] = list(s.rotors)
-                deadline = time.time() + 10.0
+                deadline = time.time() + 10.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
                 while (push_pub.get_num_connections() == 0 or hand_pub.get_num_connections() == 0) and time.time() < deadline:
                     time.sleep(0.01)
                 for p in (push(f=(NAN, 0, 0), d=1.0), push(frame='map', f=(1, 0, 0), d=1.0),

@@ -28,7 +28,7 @@ def run_once(exe):
     def policy(t, s):
         if t == 0.0 and 'w' not in hover:
             hover['w'] = list(s.rotors)
-            deadline = time.time() + 10.0
+            deadline = time.time() + 10.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
             while push_pub.get_num_connections() == 0 and time.time() < deadline:
                 time.sleep(0.01)
             p = Push()

@@ -173,7 +173,7 @@ class ParticipantsTest(unittest.TestCase):
                 for c in cmds:
                     procs.append(subprocess.Popen(c))
                     time.sleep(0.5 if len(procs) < 3 else 0.2)
-                deadline = time.time() + 60
+                deadline = time.time() + 60 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
                 while not os.path.exists(stats) and time.time() < deadline:
                     time.sleep(0.1)
                 self.assertTrue(os.path.exists(stats), 'the nodelet simulator did not finish')

@@ -49,7 +49,7 @@ class PushLeftTest(unittest.TestCase):
         procs = {}
 
         def wait_events(want, what):  # want: {ns: event}
-            deadline = time.time() + 60.0
+            deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
             with cv:
                 ok = cv.wait_for(lambda: all(any(a.event == e for a in applied[ns]) for ns, e in want.items()),
                                  timeout=max(0.0, deadline - time.time()))

@@ -60,7 +60,7 @@ class PushSourcesTest(unittest.TestCase):
         def send_all(t, s):
             if t != 0.0 or other['proc'] is not None:
                 return None
-            deadline = time.time() + 20.0
+            deadline = time.time() + 20.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
             while any(p.get_num_connections() < 1 for p in pubs.values()) and time.time() < deadline:
                 time.sleep(0.01)
             pubs['hexsum'].publish(push(0.1, fx=1.0))         # held ...

@@ -34,7 +34,7 @@ class PushTest(unittest.TestCase):
 
         def send_scripted(t, s):
             if t == 0.0 and not state['sent']:
-                deadline = time.time() + 10.0
+                deadline = time.time() + 10.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
                 while (pub_com.get_num_connections() == 0 or pub_off.get_num_connections() == 0) and time.time() < deadline:
                     time.sleep(0.01)
                 a = Push()
@@ -106,7 +106,7 @@ class PushTest(unittest.TestCase):
         self.assertAlmostEqual(p_off.at(0.15).wrench[4], -0.6, delta=1e-6)
 
         # rostopic pub: the push acts from its arrival for 0.5 s sim time.
-        deadline = time.time() + 60.0
+        deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
         while state['arrived'] is None and time.time() < deadline:
             time.sleep(0.05)
         self.assertIsNotNone(state['arrived'], 'the rostopic pub push never arrived')

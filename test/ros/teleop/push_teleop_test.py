@@ -157,7 +157,7 @@ class PushTeleopTest(unittest.TestCase):
         term = Pty(["/usr/bin/python3", script, "__ns:=hex"])
         try:
             self.assertTrue(term.wait_for("space", 60.0), "no key help on the terminal:\n" + term.text())
-            deadline = time.time() + 60.0
+            deadline = time.time() + 60.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1"))
             while self.fb.get_num_connections() == 0 and time.time() < deadline:
                 time.sleep(0.05)
             self.assertTrue(wait_sim(T_PUSH), "sim time did not reach %.1f s" % T_PUSH)

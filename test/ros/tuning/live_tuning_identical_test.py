@@ -43,7 +43,7 @@ def fly(tmp, run):
     launch = subprocess.Popen(["roslaunch", PKG, "tuning_flight.launch"], stdout=log, stderr=subprocess.STDOUT,
                               preexec_fn=os.setsid)
     try:
-        while tuner.last_stamp < T_END - 0.01 and time.time() - wall0 < 250.0 and launch.poll() is None \
+        while tuner.last_stamp < T_END - 0.01 and time.time() - wall0 < 250.0 * float(os.environ.get("AERIAL_PHRI_TEST_TIME_SCALE", "1")) and launch.poll() is None \
                 and not rospy.is_shutdown():
             time.sleep(0.05)
         time.sleep(1.0)  # the answers to the last recorded states arrive
