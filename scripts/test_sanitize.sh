@@ -63,7 +63,7 @@ reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
 # GCC 12's UBSan ignores log_path and prints to stderr, so its reports are also looked for in the
 # test output and in the nodes' logs (ROS_LOG_DIR) below.
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan:log_exe_name=1"
-export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1"
+export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1:suppressions=$supp_dir/asan.supp"
 export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
 rc=0
