@@ -116,7 +116,10 @@ class ExecutorIdentical(unittest.TestCase):
                          st.get("inline_participants"), st.get("inline_stalls"), st["lockstep_timeouts"]),
                       flush=True)
                 self.assertEqual(st["executor"], executor, "the simulator did not use executor %s" % executor)
-                self.assertEqual(st["lockstep_timeouts"], 0, executor + ": lockstep timeouts fired")
+                if st["lockstep_timeouts"] != 0:  # name who did not answer (the simulator's warnings)
+                    with open(os.path.join(tmp, "launch_%s.log" % executor)) as f:
+                        said = [line for line in f if "lockstep timeout" in line or "did not answer" in line]
+                    self.fail("%s: %d lockstep timeouts fired:\n%s" % (executor, st["lockstep_timeouts"], "".join(said[-20:])))
                 self.assertEqual(st["dropped_participants"], [], executor + ": a participant was dropped")
             # Inline really ran the manager's participants: controller, trajectory, observer,
             # admittance, recorder.
