@@ -39,8 +39,15 @@ install(TARGETS aerial_phri_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_D
 # the suite. It imports the package from the devel space (catkin's env.sh: PYTHONPATH, LD_LIBRARY_PATH)
 # and runs aerial_phri_batch from there to compare.
 if(CATKIN_ENABLE_TESTING)
+  set(AERIAL_PHRI_TEST_PYTHON /usr/bin/python3)
+  if(AERIAL_PHRI_SANITIZE_RUNTIME)
+    # A sanitizer build: the interpreter needs the runtime preloaded (cmake/sanitize_python3.sh.in).
+    configure_file(cmake/sanitize_python3.sh.in ${CMAKE_BINARY_DIR}/sanitize/python3 @ONLY
+      FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+    set(AERIAL_PHRI_TEST_PYTHON ${CMAKE_BINARY_DIR}/sanitize/python3)
+  endif()
   add_test(NAME python_api
-    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 -m pytest -q -p no:cacheprovider
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${AERIAL_PHRI_TEST_PYTHON} -m pytest -q -p no:cacheprovider
             --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-python_api.xml
             ${CMAKE_CURRENT_SOURCE_DIR}/test/python
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
