@@ -18,8 +18,9 @@ if [ "$need" -lt 1 ] || [ "$max_runs" -lt "$need" ]; then
 fi
 out=${AERIAL_PHRI_LOAD_DIR:-$(mktemp -d /tmp/aerial_phri_under_load.XXXXXX)}
 mkdir -p "$out"
-bash scripts/install_deps.sh > "$out/prebuild.log" 2>&1
-bash scripts/build.sh >> "$out/prebuild.log" 2>&1
+echo "[aerial_phri] installing and building first (log: $out/prebuild.log)"
+{ bash scripts/install_deps.sh && bash scripts/build.sh; } > "$out/prebuild.log" 2>&1 ||
+  { echo "[aerial_phri] the build failed before any load was started: $out/prebuild.log" >&2; exit 1; }
 n_loops=$((2 * $(nproc)))
 pids=()
 cleanup() { [ ${#pids[@]} -eq 0 ] || kill "${pids[@]}" 2>/dev/null || true; }
