@@ -153,6 +153,53 @@ TEST(LossOfControl, SustainedSaturationTrips) {
   }
 }
 
+TEST(LossOfControl, SaturatedWhileRecoveringNeverTrips) {
+  // A person's 30 N shove of 0.34 s left the hexarotor at 3 m/s, 0.5 m from its reference; it
+  // braked at its lateral limit (2.6 m/s^2, allocation clipped) and was cut 1 s into the clipping,
+  // upright at 1 m, dropping it. Given that recovery, clipped throughout: braking from 3 m/s to
+  // rest (1.15 s), then flying back at 2.6 m/s^2 for 1.2 s (still short of the reference), it
+  // never trips.
+  LossOfControlMonitor m;
+  ControlState x = level();
+  const double a = 2.6, v0 = 3.0, t_stop = v0 / a;
+  double longest = 0.0;
+  for (int i = 0; i < static_cast<int>((t_stop + 1.2) / kDt); ++i) {
+    const double t = i * kDt;
+    const double tb = std::min(t, t_stop), tr = std::max(0.0, t - t_stop);
+    x.p_W.x() = 0.5 + v0 * tb - 0.5 * a * tb * tb - 0.5 * a * tr * tr;
+    x.v_W.x() = t < t_stop ? v0 - a * t : -a * tr;
+    m.setState(x);
+    m.setReference(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero());
+    m.setSaturated(true);
+    ASSERT_TRUE(m.update(i == 0 ? 0.0 : kDt)) << "tripped at t = " << t << " s: " << m.description();
+    longest = std::max(longest, m.saturationDuration());
+  }
+  // The clock restarts at each 0.1 m/s of braking (0.038 s at 2.6 m/s^2) and runs at most while
+  // the speed is within 0.1 m/s of rest around the stop: measured 0.058 s (0.1 s here).
+  std::printf("clipped for 2.35 s while recovering: longest counted %.3f s (trips at %.1f s)\n", longest,
+              m.params().saturation_time);
+  EXPECT_LT(longest, 0.1);
+  // Clipped and pushed away ever faster (1 m/s^2), or held at rest beyond the envelope with the
+  // state's noise (+-0.05 m/s): both trip after saturation_time, 500 periods.
+  for (int noisy = 0; noisy < 2; ++noisy) {
+    LossOfControlMonitor m2;
+    int tripped_at = -1;
+    for (int i = 0; i < 2000 && tripped_at < 0; ++i) {
+      const double t = i * kDt;
+      x.p_W.x() = noisy ? 0.3 : 0.5 + 0.5 * t * t;
+      x.v_W.x() = noisy ? 0.05 * ((i % 7) - 3) / 3.0 : t;
+      m2.setState(x);
+      m2.setReference(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero());
+      m2.setSaturated(true);
+      m2.update(i == 0 ? 0.0 : kDt);
+      if (m2.tripped()) tripped_at = i;
+    }
+    EXPECT_EQ(tripped_at, 500) << (noisy ? "held at rest" : "pushed away");
+    EXPECT_EQ(m2.reason(), LossOfControlMonitor::Reason::kSaturation);
+    if (tripped_at >= 0) std::printf("%s: %s\n", noisy ? "held at rest" : "pushed away", m2.description().c_str());
+  }
+}
+
 TEST(LossOfControl, RunawayTripsOnlyWhileAcceleratingAway) {
   // Given a vehicle 1.5 m from its reference, accelerating away at 5 m/s^2 (a push stronger
   // than the law's acceleration bound): it trips 0.5 s (250 periods) after the first sample.

@@ -14,7 +14,10 @@
  *  - impact: the vertical velocity rose by more than impact_speed within impact_window (a hard
  *    deceleration of a descent) while the vehicle is below impact_altitude above ground_z;
  *  - saturation: the allocator clipped the demand (Allocator::saturated()) without a break for
- *    saturation_time (the vehicle no longer does what its law asks: pushed beyond its envelope);
+ *    saturation_time while the vehicle does not converge (pushed beyond its envelope): clipped
+ *    while moving towards the reference faster than 0.1 m/s, or braking (its speed relative to
+ *    the reference falling more than 0.1 m/s below its peak in the episode), is a recovery at the
+ *    envelope, not a loss;
  *  - runaway: farther than runaway_distance from the flown reference and moving away from it
  *    ever faster (the speed away from it never drops more than 0.1 m/s below its peak) for
  *    runaway_time. A law that bounds its own acceleration (a_max) never saturates the allocator
@@ -133,6 +136,7 @@ class LossOfControlMonitor {
   bool saturated_ = false;
   Eigen::Vector3d reference_p_W_ = Eigen::Vector3d::Zero(), reference_v_W_ = Eigen::Vector3d::Zero();
   double runaway_time_ = 0.0, runaway_peak_ = 0.0;  // s held; m/s peak speed away in the episode
+  double saturation_peak_ = 0.0;                    // m/s peak speed in the saturation episode
   Reason reason_ = Reason::kNone;
   std::string description_, reject_reason_;
   double tilt_ = 0.0, rate_ = 0.0;

@@ -55,6 +55,7 @@ void LossOfControlMonitor::reset() {
   reject_reason_.clear();
   tilt_ = rate_ = 0.0;
   tilt_time_ = rate_time_ = saturation_time_ = 0.0;
+  saturation_peak_ = 0.0;
   clock_ = 0.0;
   vz_history_.clear();
   held_mask_ = 0;
@@ -146,14 +147,31 @@ bool LossOfControlMonitor::update(double dt) {
     return false;
   }
 
-  // Sustained saturation: pushed beyond the envelope.
+  // Sustained saturation: pushed beyond the envelope. Clipped while recovering is not a loss of
+  // control: a hexarotor let go at 3 m/s after a 30 N shove brakes at its lateral limit (2.6 m/s^2,
+  // saturated) for more than 1 s, upright at its altitude, and cutting its rotors then drops it.
+  // So the clock runs only while the vehicle does not converge: it does not move towards the
+  // reference faster than 0.1 m/s (the runaway's `away` > -0.1: at rest the state's noise must
+  // not stop the clock) and does not brake (its speed relative to the reference's velocity holds
+  // within 0.1 m/s of its peak in the episode, as in the runaway trigger). Held beyond the
+  // envelope at rest, pushed off ever faster, or sinking at a steady speed still trips after
+  // saturation_time.
   if (params_.saturation_time > 0.0) {
-    held(saturated_, 2, &saturation_time_);
+    const Eigen::Vector3d e = state_.p_W - reference_p_W_;
+    const double d = e.norm();
+    const double away = d > 0.0 ? e.dot(state_.v_W) / d : 0.0;            // m/s, > 0: away
+    const double speed = (state_.v_W - reference_v_W_).norm();             // m/s
+    constexpr double kConverging = 0.1;  // m/s towards the reference, or below the episode's peak speed
+    const bool before = (held_mask_ >> 2) & 1u;
+    const bool cond = saturated_ && away > -kConverging && (!before || speed >= saturation_peak_ - kConverging);
+    saturation_peak_ = cond ? (before ? std::max(saturation_peak_, speed) : speed) : 0.0;
+    held(cond, 2, &saturation_time_);
     max_saturation_seen_ = std::max(max_saturation_seen_, saturation_time_);
-    if (saturated_ && saturation_time_ >= params_.saturation_time) {
+    if (cond && saturation_time_ >= params_.saturation_time) {
       std::snprintf(buf, sizeof(buf),
-                    "allocation saturated for %.2f s (>= %.2f s, loss_of_control/saturation_time)",
-                    saturation_time_, params_.saturation_time);
+                    "allocation saturated for %.2f s (>= %.2f s, loss_of_control/saturation_time) "
+                    "and not recovering (%.2f m from the reference, %.2f m/s)",
+                    saturation_time_, params_.saturation_time, d, speed);
       trip(Reason::kSaturation, buf);
       return false;
     }
