@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 
 #include "aerial_phri/common/so3.h"
@@ -70,14 +71,30 @@ struct Loop {
     return s;
   }
   /// One period: the state t_k answered, a reference stamped t_k delivered (if given), physics.
-  void step(const TrajectoryPoint* reference = nullptr) {
-    const ControlState s = state();
-    c.odometry(t, s);
-    const Eigen::VectorXd cmd = c.answer(t, s);
-    last_command = cmd;
-    if (reference) c.reference(t, *reference);
+  /// act false: a starved controller misses this state, the rotors hold its last command.
+  void step(const TrajectoryPoint* reference = nullptr, bool act = true) {
+    Eigen::VectorXd cmd = applied;
+    history.push_back(state());
+    if (history.size() > 64) history.erase(history.begin());
+    if (act) {
+      ControlState s = history[history.size() - 1 - std::min<size_t>(lag, history.size() - 1)];
+      if (noisy) {
+        std::normal_distribution<double> n(0.0, 1.0);
+        auto v3 = [&](double sigma) -> Eigen::Vector3d {
+          return sigma * Eigen::Vector3d(n(noise_rng), n(noise_rng), n(noise_rng));
+        };
+        s.p_W += v3(0.001);
+        s.v_W += v3(0.01);
+        s.R_W_B = s.R_W_B * expSO3(v3(0.002));
+        s.omega_B += v3(0.005);
+      }
+      c.odometry(t, s);
+      cmd = c.answer(t, s);
+      last_command = cmd;
+      if (reference) c.reference(t, *reference);
+    }
     for (int i = 0; i < 2; ++i) {
-      x = rk4Step(dynamics, x, applied, BodyWrench(), 1e-3);
+      x = rk4Step(dynamics, x, applied, disturbance, 1e-3);
       if (x.p_W.z() < 0.0) {  // the ground holds it
         x.p_W.z() = 0.0;
         x.v_W.z() = std::max(0.0, x.v_W.z());
@@ -102,6 +119,11 @@ struct Loop {
   ControllerParticipant c;
   MultirotorState x;
   Eigen::VectorXd applied, last_command;
+  std::vector<ControlState> history;
+  size_t lag = 0;  ///< periods: a starved controller reads a state this old
+  bool noisy = false;  ///< docs/conventions.md's default sensor noise on the state the controller reads
+  std::mt19937 noise_rng{11};
+  BodyWrench disturbance;  ///< on the plant (N, N m, body): a centre-of-mass offset, say
   int64_t t = 0;
 };
 
@@ -309,6 +331,119 @@ TEST(ControllerParticipant, BlindFailsafeHoldsReducedThrustThenMotorsOff) {
   ASSERT_TRUE(l.c.tick(last + static_cast<int64_t>((0.12 + s.blind_duration) * 1e9), &omega));
   EXPECT_EQ(l.c.mode(), ControllerMode::kDisarmed);
   EXPECT_EQ(omega.maxCoeff(), 0.0);
+}
+
+// One blind failsafe: the tilted hexarotor hovers 5 s with docs/conventions.md's sensor noise on
+// what the controller reads and a disturbance torque the model misses; then odometry and IMU stop,
+// the rotors hold the last command for the watchdog's latency (0.12 s), and the failsafe flies
+// open loop for ~blind_duration. starved: the controller answers only after irregular gaps of 1-8
+// periods, now and then 9-24 more (about 78 Hz instead of 500 Hz), from states up to 2 periods
+// old: a controller starved of CPU. twist_B: a torque (N m, body) on the vehicle during the last
+// 0.1 s before the states stop (a hand's twist), so that it enters the failsafe turning.
+struct BlindFlight {
+  double trim_error_xy = 0.0;  // N m: |learnt trim + true disturbance|, roll and pitch
+  double entry_rate = 0.0;     // rad/s: |omega_B| when the failsafe starts
+  double prediction_error = 0.0;  // rad/s: |predicted - true| entry rate
+  double entry_tilt = 0.0;     // rad: tilt when the failsafe starts
+  double tilt = 0.0;           // rad: largest tilt while airborne (z > 5 cm)
+};
+
+BlindFlight flyBlind(const ControllerSettings& s, unsigned seed, bool starved,
+                     const Eigen::Vector3d& twist_B = Eigen::Vector3d::Zero()) {
+  Loop l(s);
+  l.noisy = true;
+  l.noise_rng.seed(seed);
+  const Eigen::Vector3d disturbance_B(0.01, -0.006, 0.002);  // N m
+  l.disturbance.torque_B = disturbance_B;
+  l.c.armAtStart();
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> gap(1, 8);
+  int next = 0;
+  for (int k = 0; k < 2500; ++k) {
+    const bool act = !starved || k >= next;
+    if (act && starved) {
+      next = k + gap(rng) + (gap(rng) == 8 ? 8 + 2 * gap(rng) : 0);
+      l.lag = gap(rng) / 3;
+    }
+    l.disturbance.torque_B = disturbance_B + (k >= 2450 ? twist_B : Eigen::Vector3d::Zero());
+    l.step(nullptr, act);
+  }
+  l.disturbance.torque_B = disturbance_B;
+  BlindFlight f;
+  f.trim_error_xy = (l.c.trimTorque_B() + disturbance_B).head<2>().norm();
+  const int64_t last = l.t - kPeriod;  // the newest state the controller got
+  for (int k = 0; k < 60; ++k)  // the watchdog's latency: the rotors hold the last command
+    for (int i = 0; i < 2; ++i) l.x = rk4Step(l.dynamics, l.x, l.applied, l.disturbance, 1e-3);
+  Eigen::VectorXd omega;
+  const int64_t start = last + static_cast<int64_t>(0.122e9);
+  EXPECT_TRUE(l.c.tick(start, &omega));
+  EXPECT_EQ(l.c.mode(), ControllerMode::kBlindFailsafe);
+  f.entry_rate = l.x.omega_B.norm();
+  f.prediction_error = (l.c.blindEntryRate_B() - l.x.omega_B).norm();
+  f.entry_tilt = std::acos(std::min(1.0, l.x.R_W_B()(2, 2)));
+  for (int k = 0; k < 1100 && l.x.p_W.z() > 0.05; ++k) {  // the watchdog ticks every period here
+    if (l.c.tick(start + k * kPeriod, &omega)) l.applied = omega;
+    for (int i = 0; i < 2; ++i) l.x = rk4Step(l.dynamics, l.x, l.applied, l.disturbance, 1e-3);
+    f.tilt = std::max(f.tilt, std::acos(std::min(1.0, l.x.R_W_B()(2, 2))));
+  }
+  return f;
+}
+
+TEST(ControllerParticipant, BlindFailsafeAfterAStarvedControllerStaysNearLevel) {
+  // Requirement (test/ros/control/watchdog_blind*.test): airborne tilt < 0.3 rad in the open-loop
+  // failsafe. Seen on a loaded machine before: 0.317 and 0.335 rad in 2 of 5 suite runs, with the
+  // controller acting on 392 and 696 states in 10 s instead of about 2600. This test flew 40
+  // starved flights: with the trim weighted by the gap before each answer and no rate cancel,
+  // mean tilt 0.113 rad, largest 0.325 rad, trim error 0.0028 N m; now (hold-weighted trim, entry
+  // rate cancelled): mean 0.064 rad, largest 0.163 rad, trim error 0.0016 N m.
+  const ControllerSettings s = readControllerSettings(configSource());
+  ControllerSettings no_cancel = s;
+  no_cancel.blind_rate_cancel_time = 0.0;
+  for (bool starved : {false, true}) {
+    double tilt_max = 0.0, tilt_sum = 0.0, tilt_sum_no_cancel = 0.0, trim_sum = 0.0;
+    const int n = 40;
+    for (unsigned seed = 1; seed <= n; ++seed) {
+      const BlindFlight f = flyBlind(s, seed, starved);
+      tilt_max = std::max(tilt_max, f.tilt);
+      tilt_sum += f.tilt;
+      trim_sum += f.trim_error_xy;
+      tilt_sum_no_cancel += flyBlind(no_cancel, seed, starved).tilt;
+    }
+    std::printf("[blind] %s, %d flights: tilt mean %.4f rad, largest %.4f rad (requirement < 0.3 rad); without "
+                "the rate cancel mean %.4f rad; trim error (roll, pitch) mean %.5f N m\n",
+                starved ? "starved controller (~78 Hz, irregular)" : "regular 500 Hz controller", n, tilt_sum / n,
+                tilt_max, tilt_sum_no_cancel / n, trim_sum / n);
+    // Measured: regular 0.022 / 0.051 rad, trim 0.0004 N m, 0.042 without the cancel; starved
+    // 0.064 / 0.163 rad, trim 0.0016 N m, 0.091 without the cancel. Margins about 25 %.
+    EXPECT_LT(tilt_max, starved ? 0.2 : 0.065);
+    EXPECT_LT(tilt_sum / n, starved ? 0.08 : 0.028);
+    EXPECT_LT(trim_sum / n, starved ? 0.002 : 0.0005);
+    EXPECT_LT(tilt_sum, 0.8 * tilt_sum_no_cancel);  // the cancel removes at least a fifth (measured 29-47 %)
+  }
+}
+
+TEST(ControllerParticipant, BlindFailsafeCancelsTheRateOfATwist) {
+  // A hand twists the hovering vehicle (0.1 N m in roll for the last 0.1 s) just as odometry and
+  // IMU stop: it enters the failsafe turning, and open loop that rate alone would tilt it by
+  // omega t. The controller predicts the entry rate from the newest measured rate and the torque
+  // the rotors held since, and cancels it over ~blind_rate_cancel_time.
+  const ControllerSettings s = readControllerSettings(configSource());
+  ControllerSettings no_cancel = s;
+  no_cancel.blind_rate_cancel_time = 0.0;
+  const Eigen::Vector3d twist_B(0.1, 0.0, 0.0);
+  const BlindFlight with = flyBlind(s, 3, false, twist_B), without = flyBlind(no_cancel, 3, false, twist_B);
+  std::printf("[blind] twist: entry rate %.4f rad/s, predicted within %.4f rad/s; largest tilt %.4f rad with the "
+              "rate cancel (requirement < 0.3 rad), %.4f rad without; trim error %.4f N m\n",
+              with.entry_rate, with.prediction_error, with.tilt, without.tilt, with.trim_error_xy);
+  // Measured: entry rate 0.081 rad/s predicted within 0.014 rad/s; tilt 0.249 rad with the cancel,
+  // 0.364 rad without. What is left is the twist itself in the learnt trim (0.0065 N m: the 1 s
+  // average holds 0.1 s of the law's answer to it), a known limit: a twist of 0.3 N m gives
+  // 0.57 rad (0.78 without the cancel). A longer average would forget a twist sooner but learn a
+  // changed trim later (with 5 s: 0.24 rad after that twist, 0.14 rad mean after 5 s of hover).
+  EXPECT_GT(with.entry_rate, 0.06);
+  EXPECT_LT(with.prediction_error, 0.02);
+  EXPECT_LT(with.tilt, 0.28);
+  EXPECT_LT(with.tilt, 0.8 * without.tilt);
 }
 
 }  // namespace

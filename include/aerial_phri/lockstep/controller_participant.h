@@ -15,7 +15,8 @@
  * Modes (ControllerMode): disarmed -> takeoff() -> armed -> land() -> landing -> touchdown ->
  * disarmed; failsafe (odometry stale, IMU fresh: attitude and rate from the IMU, position and
  * velocity dead-reckoned from the accelerometer, descent at ~descent_speed, motors off at
- * touchdown); blind_failsafe (odometry and IMU stale, tick(): the trim torque learnt in flight and
+ * touchdown); blind_failsafe (odometry and IMU stale, tick(): the body rate predicted at its start
+ * cancelled over ~blind_rate_cancel_time, the trim torque learnt in flight and
  * ~blind_thrust_fraction of the hover thrust for ~blind_duration, then motors off; odometry back:
  * failsafe descent); crashed (LossOfControlMonitor tripped: rotors off from that very answer, only
  * takeoff() re-arms); geofence (Geofence breached: hold at the fence, level, then landing after
@@ -26,8 +27,8 @@
  * level, its yaw; none yet: hold where the vehicle is. Disturbance feedback (~disturbance_feedback):
  * the newest wrench/estimate stamped before t_k (absurd or non-finite: zero; stale: zero), shaped
  * by DisturbanceFeedback, cancelled by the law while armed or landing. Haptic mode: ControllerHaptic.
- * While armed and unsaturated, the hover thrust and trim torque are learnt (1 s low-pass) for the
- * blind failsafe. Every dt is lockstep::durationSec of a stamp difference (the nodes' arithmetic).
+ * While armed and unsaturated, the hover thrust and trim torque are learnt (HoverTrim: 1 s low-pass
+ * of what the rotors held, weighted by how long) for the blind failsafe. Every dt is lockstep::durationSec of a stamp difference (the nodes' arithmetic).
  */
 #include <cstdint>
 #include <functional>
@@ -41,6 +42,7 @@
 #include "aerial_phri/control/controller_gains.h"
 #include "aerial_phri/control/disturbance_feedback.h"
 #include "aerial_phri/control/geofence.h"
+#include "aerial_phri/control/hover_trim.h"
 #include "aerial_phri/control/loss_of_control_monitor.h"
 #include "aerial_phri/control/reference_limits.h"
 #include "aerial_phri/control/wrench_controller.h"
@@ -175,7 +177,11 @@ class ControllerParticipant {
   double estimateMaxForce() const { return estimate_max_force_; }
   double estimateMaxTorque() const { return estimate_max_torque_; }
   /// Hover thrust learnt while armed (N, body z; the blind failsafe holds a fraction of it).
-  double hoverThrust() const { return hover_thrust_; }
+  double hoverThrust() const { return trim_->thrust(); }
+  /// Trim torque learnt while armed (N m, body; the blind failsafe holds it open loop).
+  const Eigen::Vector3d& trimTorque_B() const { return trim_->torque_B(); }
+  /// Body rate predicted at the blind failsafe's start (rad/s, body), the one it cancels.
+  const Eigen::Vector3d& blindEntryRate_B() const { return blind_entry_rate_B_; }
 
  private:
   void step(int64_t stamp, const ControlState& x);
@@ -228,16 +234,20 @@ class ControllerParticipant {
   int64_t descent_start_ = 0;
   Eigen::Vector3d descent_origin_W_ = Eigen::Vector3d::Zero();
   double descent_yaw_ = 0.0;
-  // Blind failsafe: when it started, what it commands.
+  // Blind failsafe: when it started, what it commands (first the rate cancel, then the trim).
   int64_t blind_start_ = 0;
-  Eigen::VectorXd blind_command_;
+  Eigen::VectorXd blind_command_, blind_trim_command_;
+  bool blind_cancelling_ = false;
+  Eigen::Vector3d blind_entry_rate_B_ = Eigen::Vector3d::Zero();
   double blind_thrust_ = 0.0;  // N, body z
   double blind_yaw_ = 0.0;
-  // Hover thrust learnt while armed (low-pass of the law's body-z force, N) and the trim torque
-  // (N m, body): what the rotors produce in steady flight against everything the model misses.
-  double hover_thrust_ = 0.0;
-  bool have_hover_thrust_ = false;
-  Eigen::Vector3d hover_torque_B_ = Eigen::Vector3d::Zero();
+  // Hover thrust and trim torque learnt while armed: what the rotors produce in steady flight
+  // against everything the model misses.
+  std::unique_ptr<HoverTrim> trim_;
+  // What the rotors hold since the last answer (the allocator's achieved torque, N m, body) and
+  // the newest IMU body rate (rad/s, body): the blind failsafe's prediction of the entry rate.
+  Eigen::Vector3d applied_torque_B_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_omega_B_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace lockstep

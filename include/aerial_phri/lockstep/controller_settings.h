@@ -59,6 +59,10 @@ struct ControllerSettings {
   /// while armed (clamped to [0.8, 1.2] m g of the model), level, the trim torque, (0, 1].
   double blind_thrust_fraction = 0.95;
   double blind_duration = 2.0;  ///< ~blind_duration: ... for this long (s, [0, 10]), then motors off
+  /// ~blind_rate_cancel_time: first cancel the body rate predicted at the failsafe's start over this
+  /// long (s, [0, 1]; 0: off). Long against the 0.02 s watchdog period that ends it, short against
+  /// blind_duration.
+  double blind_rate_cancel_time = 0.25;
   double descent_speed = 0.3;   ///< ~descent_speed: land and failsafe descent, m/s, (0, 2]
   /// ~touchdown_lag: the descending reference this far below the vehicle (m, (0, 2]) is touchdown.
   double touchdown_lag = 0.2;

@@ -148,19 +148,24 @@ bool LossOfControlMonitor::update(double dt) {
   }
 
   // Sustained saturation: pushed beyond the envelope. Clipped while recovering is not a loss of
-  // control: a hexarotor let go at 3 m/s after a 30 N shove brakes at its lateral limit (2.6 m/s^2,
-  // saturated) for more than 1 s, upright at its altitude, and cutting its rotors then drops it.
+  // control: a hexarotor let go at 2.9 m/s after a 30 N shove brakes at its lateral limit (about
+  // 2.5 m/s^2, saturated) for more than 1 s, upright at its altitude, and cutting its rotors then
+  // drops it.
   // So the clock runs only while the vehicle does not converge: it does not move towards the
   // reference faster than 0.1 m/s (the runaway's `away` > -0.1: at rest the state's noise must
   // not stop the clock) and does not brake (its speed relative to the reference's velocity holds
   // within 0.1 m/s of its peak in the episode, as in the runaway trigger). Held beyond the
   // envelope at rest, pushed off ever faster, or sinking at a steady speed still trips after
   // saturation_time.
+  //
+  // Both triggers below measure the error to the reference, its length and the vehicle's own
+  // velocity away from it (not relative to it: a reference that runs ahead of a slower vehicle is
+  // a lag, not a runaway).
+  const Eigen::Vector3d e = state_.p_W - reference_p_W_;
+  const double d = e.norm();                                  // m
+  const double away = d > 0.0 ? e.dot(state_.v_W) / d : 0.0;  // m/s, > 0: away
   if (params_.saturation_time > 0.0) {
-    const Eigen::Vector3d e = state_.p_W - reference_p_W_;
-    const double d = e.norm();
-    const double away = d > 0.0 ? e.dot(state_.v_W) / d : 0.0;            // m/s, > 0: away
-    const double speed = (state_.v_W - reference_v_W_).norm();             // m/s
+    const double speed = (state_.v_W - reference_v_W_).norm();  // m/s
     constexpr double kConverging = 0.1;  // m/s towards the reference, or below the episode's peak speed
     const bool before = (held_mask_ >> 2) & 1u;
     const bool cond = saturated_ && away > -kConverging && (!before || speed >= saturation_peak_ - kConverging);
@@ -179,12 +184,7 @@ bool LossOfControlMonitor::update(double dt) {
 
   // Runaway: far from the reference and still accelerating away from it.
   if (params_.runaway_distance > 0.0) {
-    const Eigen::Vector3d e = state_.p_W - reference_p_W_;
-    const double d = e.norm();
     max_distance_seen_ = std::max(max_distance_seen_, d);
-    // The vehicle's own velocity away from the reference (not relative to it: a reference that
-    // runs ahead of a slower vehicle is a lag, not a runaway).
-    const double away = d > 0.0 ? e.dot(state_.v_W) / d : 0.0;  // m/s
     constexpr double kSlowdown = 0.1;  // m/s below the peak: it is braking, under control
     const bool before = (held_mask_ >> 3) & 1u;
     const bool cond = d > params_.runaway_distance && away > 0.0 &&

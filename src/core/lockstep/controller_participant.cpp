@@ -45,6 +45,7 @@ ControllerParticipant::ControllerParticipant(const VehicleParams& urdf_model, co
   model_ = scaledModel(urdf_model, settings_.model_mass_scale, settings_.model_inertia_scale);
   limits_.reset(new ReferenceLimits(settings_.limits));
   monitor_.reset(new LossOfControlMonitor(settings_.loss_of_control));
+  trim_.reset(new HoverTrim(1.0));  // s: recent, and long against the control period
   settings_.geofence.workspace_min_W = settings_.limits.workspace_min_W;  // the fence is the workspace + margin
   settings_.geofence.workspace_max_W = settings_.limits.workspace_max_W;
   geofence_.reset(new Geofence(settings_.geofence));
@@ -157,23 +158,48 @@ TrajectoryPoint ControllerParticipant::geofenceReference() const {
 
 void ControllerParticipant::enterBlind(int64_t now) {
   // Level, the trim torque, a little less thrust than the law last asked for (clamped around
-  // m g): a descent of about (1 - fraction) g, bounded in time.
+  // m g): a descent of about (1 - fraction) g, bounded in time. Open loop, so the body rate the
+  // vehicle enters with would tilt it by omega t: predict that rate from the newest measured one
+  // and the torque the rotors held since, J d(omega)/dt = tau_applied - tau_trim, and cancel it
+  // over ~blind_rate_cancel_time before holding the trim alone.
   const double mg = model_.mass * kGravity;
-  const double hover = have_hover_thrust_ ? hover_thrust_ : mg;
+  const double hover = trim_->learnt() ? trim_->thrust() : mg;
   blind_thrust_ = settings_.blind_thrust_fraction * std::max(0.8 * mg, std::min(1.2 * mg, hover));
   blind_yaw_ = rollPitchYaw(odometry_state_.R_W_B)(2);
+  const Eigen::Vector3d trim = trim_->learnt() ? trim_->torque_B() : Eigen::Vector3d::Zero();
+  const bool imu_newer = have_imu_ && imu_stamp_ > odometry_stamp_;
+  const int64_t rate_stamp = imu_newer ? imu_stamp_ : odometry_stamp_;
+  const double horizon = std::max(0.0, sec(now - rate_stamp));
+  const Eigen::Vector3d& omega_entry = blind_entry_rate_B_ =
+      (imu_newer ? imu_omega_B_ : odometry_state_.omega_B) +
+      model_.inertia.ldlt().solve(applied_torque_B_ - trim) * horizon;  // rad/s, body, predicted
   BodyWrench w;
   w.force_B = Eigen::Vector3d(0.0, 0.0, blind_thrust_);
-  w.torque_B = have_hover_thrust_ ? hover_torque_B_ : Eigen::Vector3d::Zero();
-  blind_command_ = allocator_->allocate(w) ? allocator_->omega() : last_safe_command_;
+  w.torque_B = trim;
+  blind_trim_command_ = allocator_->allocate(w) ? allocator_->omega() : last_safe_command_;
+  blind_command_ = blind_trim_command_;
+  blind_cancelling_ = false;
+  if (settings_.blind_rate_cancel_time > 0.0) {
+    BodyWrench c = w;
+    c.torque_B -= model_.inertia * omega_entry / settings_.blind_rate_cancel_time;
+    if (allocator_->allocate(c) && !allocator_->saturated()) {
+      blind_command_ = allocator_->omega();
+      blind_cancelling_ = true;
+    }
+  }
   blind_start_ = now;
   events_.error("blind", format("odometry stale for %.3f s (> ~stale_odometry_timeout %.3f s) and imu for %.3f s (> "
                                 "~imu_timeout %.3f s): blind failsafe, the trim torque (%.4f, %.4f, %.4f) N m learnt "
-                                "in flight and %.3f N (%.2f of the hover thrust) for %.2f s, then motors off",
+                                "in flight and %.3f N (%.2f of the hover thrust) for %.2f s, then motors off; the "
+                                "predicted entry rate (%.4f, %.4f, %.4f) rad/s %s",
                                 sec(now - odometry_stamp_), settings_.stale_odometry_timeout,
-                                have_imu_ ? sec(now - imu_stamp_) : -1.0, settings_.imu_timeout, w.torque_B.x(),
-                                w.torque_B.y(), w.torque_B.z(), blind_thrust_, settings_.blind_thrust_fraction,
-                                settings_.blind_duration));
+                                have_imu_ ? sec(now - imu_stamp_) : -1.0, settings_.imu_timeout, trim.x(), trim.y(),
+                                trim.z(), blind_thrust_, settings_.blind_thrust_fraction, settings_.blind_duration,
+                                omega_entry.x(), omega_entry.y(), omega_entry.z(),
+                                blind_cancelling_ ? format("cancelled over %.2f s (~blind_rate_cancel_time)",
+                                                           settings_.blind_rate_cancel_time).c_str()
+                                : settings_.blind_rate_cancel_time > 0.0 ? "not cancelled: the rotors cannot (clipped)"
+                                                                         : "not cancelled (~blind_rate_cancel_time 0)"));
   setMode(ControllerMode::kBlindFailsafe, "odometry and imu stale");
 }
 
@@ -182,8 +208,13 @@ bool ControllerParticipant::tick(int64_t now, Eigen::VectorXd* omega) {
   const double odometry_age = sec(now - odometry_stamp_);
   const double imu_age = have_imu_ ? sec(now - imu_stamp_) : odometry_age;
   if (mode_ == ControllerMode::kBlindFailsafe) {
+    if (blind_cancelling_ && sec(now - blind_start_) >= settings_.blind_rate_cancel_time) {
+      blind_command_ = blind_trim_command_;  // the entry rate is cancelled: hold the trim
+      blind_cancelling_ = false;
+    }
     if (sec(now - blind_start_) >= settings_.blind_duration) {
       blind_command_.setZero();
+      blind_cancelling_ = false;
       last_safe_command_.setZero();
       law_->reset();
       setMode(ControllerMode::kDisarmed, "blind failsafe over: motors off");
@@ -316,6 +347,7 @@ void ControllerParticipant::imu(int64_t stamp, const ControllerImu& s) {
   }
   have_imu_ = true;
   imu_stamp_ = stamp;
+  imu_omega_B_ = s.omega_B;
   state_stamp_ = have_state_ ? std::max(state_stamp_, stamp) : stamp;
   have_state_ = true;
 }
@@ -436,6 +468,7 @@ void ControllerParticipant::step(int64_t stamp, const ControlState& x) {
   const double dt = have_step_ ? std::max(0.0, sec(stamp - step_stamp_)) : 0.0;
   have_step_ = true;
   step_stamp_ = stamp;
+  trim_->update(dt);  // closes the interval the previous answer held
   if (step_hook_) step_hook_(stamp);  // live changes at this period boundary
   if (mode_ == ControllerMode::kBlindFailsafe) {
     // Odometry is back after the blind failsafe: land from here.
@@ -485,15 +518,9 @@ void ControllerParticipant::step(int64_t stamp, const ControlState& x) {
   }
   // Anti-windup: the law's integrators hold while the rotors cannot deliver its demand.
   law_->setAllocationSaturated(saturated_);
-  if (mode_ == ControllerMode::kArmed && !saturated_ && dt > 0.0) {
-    // Hover thrust and trim torque for the blind failsafe: first-order low-pass, time constant 1 s.
-    const double f = law_->force_B().z();
-    const double alpha = 1.0 - std::exp(-dt / 1.0);
-    hover_thrust_ = have_hover_thrust_ ? hover_thrust_ + alpha * (f - hover_thrust_) : f;
-    hover_torque_B_ = have_hover_thrust_ ? hover_torque_B_ + alpha * (law_->torque_B() - hover_torque_B_)
-                                         : law_->torque_B();
-    have_hover_thrust_ = true;
-  }
+  // Hover thrust and trim torque for the blind failsafe: learnt from steady armed flight only.
+  applied_torque_B_ = allocator_->achievedWrench().tail<3>();
+  trim_->hold(law_->force_B().z(), applied_torque_B_, mode_ == ControllerMode::kArmed && !saturated_);
   last_safe_command_ = allocator_->omega();
   if (checkSafety(stamp, x, point, dt)) {  // crashed: rotors off from this very answer
     answer_.setZero();

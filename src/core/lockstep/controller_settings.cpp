@@ -43,6 +43,7 @@ std::string ControllerSettings::validate() const {
         range("reference_timeout", reference_timeout, 0.0, 10.0, true),
         range("blind_thrust_fraction", blind_thrust_fraction, 0.0, 1.0, true),
         range("blind_duration", blind_duration, 0.0, 10.0, false),
+        range("blind_rate_cancel_time", blind_rate_cancel_time, 0.0, 1.0, false),
         range("descent_speed", descent_speed, 0.0, 2.0, true),
         range("touchdown_lag", touchdown_lag, 0.0, 2.0, true),
         range("time_jump_tolerance", time_jump_tolerance, 0.0, 100.0, true),
@@ -84,6 +85,7 @@ ControllerSettings readControllerSettings(const ParamSource& src) {
   src.get("reference_timeout", &s.reference_timeout);
   src.get("blind_thrust_fraction", &s.blind_thrust_fraction);
   src.get("blind_duration", &s.blind_duration);
+  src.get("blind_rate_cancel_time", &s.blind_rate_cancel_time);
   src.get("descent_speed", &s.descent_speed);
   src.get("touchdown_lag", &s.touchdown_lag);
   src.get("nominal_fallback", &s.nominal_fallback);

@@ -152,8 +152,8 @@ TEST(SettingsAgree, VirtualEnvironment) {
 TEST(SettingsAgree, Controller) {
   expectAgree("/" + param("ns") + "/controller", lockstep::readControllerSettings, hapticScenario().controller,
               AGREE_FIELDS(s.law, s.model_mass_scale, s.model_inertia_scale, s.stale_odometry_timeout, s.imu_timeout,
-                           s.reference_timeout, s.blind_thrust_fraction, s.blind_duration, s.descent_speed,
-                           s.touchdown_lag, s.nominal_fallback, s.time_jump_tolerance, s.disturbance_feedback,
+                           s.reference_timeout, s.blind_thrust_fraction, s.blind_duration, s.blind_rate_cancel_time,
+                           s.descent_speed, s.touchdown_lag, s.nominal_fallback, s.time_jump_tolerance, s.disturbance_feedback,
                            s.estimate_timeout, s.estimate_max_force, s.estimate_max_torque, s.limits.max_speed,
                            s.limits.max_acceleration, s.limits.max_tilt, s.limits.workspace_min_W,
                            s.limits.workspace_max_W, s.geofence.enabled, s.geofence.margin, s.geofence.dwell,

@@ -7,9 +7,9 @@ hovers at 1 m (hardening_common.launch) and the test breaks one thing. ~scenario
                     holds it (vehicle within 5 cm, level); the respawned source is flown again
   blind             real time: odometry and imu both stop at ~t_drop (topic_tools relays that the
                     test kills); the blind failsafe starts within ~imu_timeout + one watchdog
-                    period; no wild motion (open loop: no climb, airborne tilt < 0.3 rad, no
-                    flip at touchdown, drift < 1.5 m, descent slower than 1.3 m/s); motors off,
-                    on the ground
+                    period; no wild motion (open loop: no climb, tilt < 0.2 rad until the
+                    first ground contact, no flip at touchdown, drift < 1.5 m, descent slower
+                    than 1.3 m/s); motors off, on the ground
   time_jump         lockstep: the simulator is killed at ~t_kill and respawned, so sim time jumps
                     back about 5 s; the controller and the trajectory reset and the vehicle hovers
                     within 5 cm of (0, 0, 1) again
@@ -222,8 +222,12 @@ class HardeningTest(unittest.TestCase):
         s = self.rec.runs[0]
         at_drop = [x for x in s if x[0] <= t_drop][-1]
         after = [x for x in s if x[0] >= t_drop]
-        # Airborne (z > 5 cm) and overall (with the touchdown at about 1 m/s).
-        tl = max(tilt(x[2]) for x in after if x[1][2] > 0.05)
+        # Airborne: from the newest state to the first ground contact (z < 5 cm; the vehicle rests
+        # at about 3 cm). The touchdown at about 1 m/s bounces it up to 2 cm and rocks it (seen:
+        # 0.18 rad at z = 5.1 cm after an open-loop flight that never passed 0.023 rad): that is
+        # the touchdown's figure, bounded by tl_all, not the open-loop flight's.
+        contact = next((x for x in after if x[1][2] < 0.05), after[-1])
+        tl = max(tilt(x[2]) for x in after if x[0] < contact[0])
         tl_all = max(tilt(x[2]) for x in after)
         drift = max(math.hypot(x[1][0] - at_drop[1][0], x[1][1] - at_drop[1][1]) for x in after)
         # Vertical speed from successive positions (world), before touchdown (z > 5 cm).
@@ -237,11 +241,23 @@ class HardeningTest(unittest.TestCase):
               "odometry relayed until %.3f s, imu until %.3f s" %
               (t_drop, t_log, self.rec.relayed["odometry_relay"], self.rec.relayed["imu_relay"]))
         z_max = max(x[1][2] for x in after)
+
+        def rate_near(t, half=0.01):  # body rate (odometry twist, noisy), mean over t +- half
+            w = [x[3][11:14] for x in s if abs(x[0] - t) <= half]
+            return [sum(c) / len(w) for c in zip(*w)] if w else [float("nan")] * 3
+        w_entry = rate_near(t_log)
+        w_later = rate_near(t_log + 0.3)
+        predicted = re.search(r"predicted entry rate \(([-0-9., ]+)\)", msgs[0][2])
+        print("  first ground contact %.3f s after the failsafe's start" % (contact[0] - t_log))
+        print("  body rate at the failsafe's start (%.4f, %.4f, %.4f) rad/s (the controller predicted "
+              "%s), 0.3 s later (after the rate cancel) (%.4f, %.4f, %.4f) rad/s" %
+              (tuple(w_entry) + ((predicted.group(1) if predicted else "nothing"),) + tuple(w_later)))
         print("  odometry and imu stopped at %.2f s: blind failsafe after %.3f s without any state "
               "(requirement < 0.1 s imu_timeout + 0.02 s watchdog period + 0.03 s real-time "
-              "jitter; odometry stale %.3f s). Open loop for 2 s, so the entry body rate w0 of the "
-              "hovering vehicle tilts it by w0 t and drifts it by g w0 t^3/6 (w0 <= 0.15 rad/s: "
-              "0.3 rad, 2 m): tilt max airborne %.4f rad (< 0.3 rad), with the touchdown %.4f rad "
+              "jitter; odometry stale %.3f s). Open loop for 2 s: a body rate w0 left after the "
+              "failsafe's rate cancel tilts it by w0 t and drifts it by g w0 t^3/6, a trim error "
+              "d_tau by d_tau t^2 / (2 J) (w0 <= 0.15 rad/s: 0.3 rad, 2 m; d_tau 0.005 N m: "
+              "0.1 rad): tilt max airborne %.4f rad (< 0.3 rad; asserted < 0.2 rad), with the touchdown %.4f rad "
               "(< 0.5 rad: it does not flip), horizontal drift max %.3f m (< 1.5 m), highest z "
               "%.3f m (no climb: < %.3f m + 0.05 m), fastest descent %.3f m/s (expected (1 - "
               "0.95) g 2 s = 0.98 m/s; < 1.3 m/s), z at the end %.3f m (< 0.1 m), status %s" %
@@ -251,7 +267,10 @@ class HardeningTest(unittest.TestCase):
         # watchdog period (0.02 s) after the newest state of either; 0.03 s real-time jitter.
         # ~imu_timeout_bound: 0.15 s; 0.2 s for a free-running controller (its timeouts >= 0.15 s).
         self.assertLess(t_log - t_drop, float(rospy.get_param("~imu_timeout_bound", 0.15)))
-        self.assertLess(tl, 0.3)
+        # Measured (airborne until the first contact): 0.021-0.051 rad on an idle machine; the
+        # core's starved-controller test reaches 0.163 rad (lockstep_controller_participant_test).
+        # With the touchdown: 0.07-0.18 rad.
+        self.assertLess(tl, 0.2)
         self.assertLess(tl_all, 0.5)
         self.assertLess(drift, 1.5)
         self.assertLess(z_max, at_drop[1][2] + 0.05)
