@@ -65,7 +65,10 @@ reports=$(mktemp -d /tmp/aerial_phri_${sfx}_reports.XXXXXX)
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan:log_exe_name=1"
 export ASAN_OPTIONS="log_path=$reports/asan:log_exe_name=1:detect_leaks=1:suppressions=$supp_dir/asan.supp"
 export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
-export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:suppressions=$supp_dir/tsan.supp"
+# exitcode=0: a TSan finding fails the run through its report file (counted below), not through
+# the exit status of a process a test checks: TSan sets it to 66 after any report, and
+# sim_participants, which asserts the simulator's exit status, then failed for the wrong reason.
+export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:exitcode=0:suppressions=$supp_dir/tsan.supp"
 rc=0
 ctest_log=$ROS_HOME/ctest_output.log
 (cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") 2>&1 |
