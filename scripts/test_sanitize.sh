@@ -39,7 +39,7 @@ supp_dir=$PWD/scripts/sanitize
 build_dir=build_$sfx/aerial_phri
 start=$(date +%s)
 if [ $build -eq 1 ]; then
-  bash scripts/install_deps.sh
+  bash scripts/install_deps.sh --sanitize
   export MAKEFLAGS=${MAKEFLAGS:--j2}
   BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
 fi
@@ -75,11 +75,18 @@ ctest_log=$ROS_HOME/ctest_output.log
   tee "$ctest_log" || rc=$?
 done_s=$(date +%s)
 n_reports=0
+# Our nodelet libraries are loaded after the runtime's in-process symboliser has read the module
+# list, so their frames come out as <null>: symbolise them offline (scripts/sanitize/
+# symbolize_reports.py, next to each report as <report>.symbolised) and print that copy.
+if compgen -G "$reports/*" > /dev/null; then
+  /usr/bin/python3 scripts/sanitize/symbolize_reports.py --lib-dir "$build_dir/devel/lib" "$reports"/* || true
+fi
 for f in "$reports"/*; do
   [ -e "$f" ] || continue
+  case "$f" in *.symbolised) continue ;; esac
   n_reports=$((n_reports + 1))
   echo "[aerial_phri] ===== sanitizer report $f"
-  cat "$f"
+  if [ -e "$f.symbolised" ]; then cat "$f.symbolised"; else cat "$f"; fi
 done
 ubsan_pattern='[^ ]+:[0-9]+:[0-9]+: runtime error: '
 # ctest's LastTest.log holds the whole output of every test, passed ones included.
