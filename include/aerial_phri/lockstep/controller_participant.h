@@ -28,7 +28,8 @@
  * the newest wrench/estimate stamped before t_k (absurd or non-finite: zero; stale: zero), shaped
  * by DisturbanceFeedback, cancelled by the law while armed or landing. Haptic mode: ControllerHaptic.
  * While armed and unsaturated, the hover thrust and trim torque are learnt (HoverTrim: 1 s low-pass
- * of what the rotors held, weighted by how long) for the blind failsafe. Every dt is lockstep::durationSec of a stamp difference (the nodes' arithmetic).
+ * of what the rotors held, weighted by how long) for the blind failsafe. Every dt is
+ * lockstep::durationSec of a stamp difference (the nodes' arithmetic).
  */
 #include <cstdint>
 #include <functional>
