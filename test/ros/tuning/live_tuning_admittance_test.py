@@ -26,6 +26,10 @@ from rosgraph_msgs.msg import Log
 from tuning_util import LockstepTuner, config_msg, reply_values
 
 F = 1.5  # N, world x
+# s: the push holds until the test is over. The README's `dynparam set` runs while the lockstep
+# flight goes on, so how much sim time passes before the next window depends on the machine:
+# under load it took 28 s (set at t = 48.15 s), and a 40 s push ended inside the window after it.
+PUSH_DURATION = 1000.0
 
 
 def wait_sim(tuner, t, wall_limit=300.0):
@@ -47,7 +51,7 @@ class LiveTuningAdmittance(unittest.TestCase):
         p.header.stamp = rospy.Time.from_sec(13.0)
         p.header.frame_id = "world"
         p.force.x = F
-        p.duration = 40.0
+        p.duration = PUSH_DURATION
         push_pub.publish(p)
 
         self.assertTrue(wait_sim(tuner, 20.0), "the flight did not reach 20 s")
@@ -75,6 +79,7 @@ class LiveTuningAdmittance(unittest.TestCase):
         ctrl_bad = reply_values(ctrl_srv(config_msg({"position_lambda_x": -1.0})))
         ctrl_ok = reply_values(ctrl_srv(config_msg({"reference_max_speed": 4.0})))
         self.assertTrue(wait_sim(tuner, t_bad + 4.0))
+        self.assertLess(t_bad + 4.0, 13.0 + PUSH_DURATION, "the flight outran the push: no steady offset to measure")
         kept, kept_v = tuner.offset_x(t_bad + 2.0, t_bad + 4.0)
         time.sleep(0.5)  # the last warnings reach /rosout
 
