@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package aerial_phri needs to build, test and run its
 # headless scenarios. Idempotent: packages already present are skipped by apt.
-# Run as root (or with sudo available). --sanitize adds what the sanitizer runs need
-# (scripts/test_sanitize.sh): llvm's llvm-symbolizer for the reports' offline symbolisation.
+# Run as root (or with sudo available).
 set -euo pipefail
 
 SUDO=""
@@ -32,11 +31,6 @@ PKGS=(
   python3-dask python3-distributed python3-pandas python3-optuna python3-tqdm  # sweeps and tuning on Dask (docs/sweeps.md)
   python3-venv  # the bridges' pinned venvs: pymavlink (scripts/mavlink_venv.sh), cflib (scripts/crazyflie_venv.sh)
 )
-case "${1:-}" in
-  "") ;;
-  --sanitize) PKGS+=(llvm) ;;
-  *) echo "[aerial_phri] usage: $0 [--sanitize] (got '$1')" >&2; exit 2 ;;
-esac
 
 missing=()
 for p in "${PKGS[@]}"; do

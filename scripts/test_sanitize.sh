@@ -39,7 +39,7 @@ supp_dir=$PWD/scripts/sanitize
 build_dir=build_$sfx/aerial_phri
 start=$(date +%s)
 if [ $build -eq 1 ]; then
-  bash scripts/install_deps.sh --sanitize
+  bash scripts/install_deps.sh
   export MAKEFLAGS=${MAKEFLAGS:--j2}
   BUILD_SUFFIX=$sfx AERIAL_PHRI_SANITIZE=$mode nice bash scripts/build.sh
 fi
@@ -79,6 +79,8 @@ n_reports=0
 # list, so their frames come out as <null>: symbolise them offline (scripts/sanitize/
 # symbolize_reports.py, next to each report as <report>.symbolised) and print that copy.
 if compgen -G "$reports/*" > /dev/null; then
+  command -v llvm-symbolizer > /dev/null ||
+    echo "[aerial_phri] llvm-symbolizer not found: our libraries' frames stay <null> (apt-get install llvm)"
   /usr/bin/python3 scripts/sanitize/symbolize_reports.py --lib-dir "$build_dir/devel/lib" "$reports"/* || true
 fi
 for f in "$reports"/*; do

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "aerial_phri/common/so3.h"
 #include "aerial_phri/common/yaml_param_source.h"
@@ -344,7 +345,6 @@ struct BlindFlight {
   double trim_error_xy = 0.0;  // N m: |learnt trim + true disturbance|, roll and pitch
   double entry_rate = 0.0;     // rad/s: |omega_B| when the failsafe starts
   double prediction_error = 0.0;  // rad/s: |predicted - true| entry rate
-  double entry_tilt = 0.0;     // rad: tilt when the failsafe starts
   double tilt = 0.0;           // rad: largest tilt while airborne (z > 5 cm)
 };
 
@@ -380,7 +380,6 @@ BlindFlight flyBlind(const ControllerSettings& s, unsigned seed, bool starved,
   EXPECT_EQ(l.c.mode(), ControllerMode::kBlindFailsafe);
   f.entry_rate = l.x.omega_B.norm();
   f.prediction_error = (l.c.blindEntryRate_B() - l.x.omega_B).norm();
-  f.entry_tilt = std::acos(std::min(1.0, l.x.R_W_B()(2, 2)));
   for (int k = 0; k < 1100 && l.x.p_W.z() > 0.05; ++k) {  // the watchdog ticks every period here
     if (l.c.tick(start + k * kPeriod, &omega)) l.applied = omega;
     for (int i = 0; i < 2; ++i) l.x = rk4Step(l.dynamics, l.x, l.applied, l.disturbance, 1e-3);

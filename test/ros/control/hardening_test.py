@@ -257,8 +257,8 @@ class HardeningTest(unittest.TestCase):
               "jitter; odometry stale %.3f s). Open loop for 2 s: a body rate w0 left after the "
               "failsafe's rate cancel tilts it by w0 t and drifts it by g w0 t^3/6, a trim error "
               "d_tau by d_tau t^2 / (2 J) (w0 <= 0.15 rad/s: 0.3 rad, 2 m; d_tau 0.005 N m: "
-              "0.1 rad): tilt max airborne %.4f rad (< 0.3 rad; asserted < 0.2 rad), with the touchdown %.4f rad "
-              "(< 0.5 rad: it does not flip), horizontal drift max %.3f m (< 1.5 m), highest z "
+              "0.1 rad): tilt max airborne %.4f rad (< 0.3 rad; asserted < 0.2 rad), with the "
+              "touchdown %.4f rad (< 0.5 rad: it does not flip), horizontal drift max %.3f m (< 1.5 m), highest z "
               "%.3f m (no climb: < %.3f m + 0.05 m), fastest descent %.3f m/s (expected (1 - "
               "0.95) g 2 s = 0.98 m/s; < 1.3 m/s), z at the end %.3f m (< 0.1 m), status %s" %
               (t_drop, t_log - t_drop, stale, tl, tl_all, drift, z_max, at_drop[1][2], -vz_min,
@@ -267,9 +267,9 @@ class HardeningTest(unittest.TestCase):
         # watchdog period (0.02 s) after the newest state of either; 0.03 s real-time jitter.
         # ~imu_timeout_bound: 0.15 s; 0.2 s for a free-running controller (its timeouts >= 0.15 s).
         self.assertLess(t_log - t_drop, float(rospy.get_param("~imu_timeout_bound", 0.15)))
-        # Measured (airborne until the first contact): 0.021-0.051 rad on an idle machine; the
-        # core's starved-controller test reaches 0.163 rad (lockstep_controller_participant_test).
-        # With the touchdown: 0.07-0.18 rad.
+        # Measured (airborne until the first contact): 0.021-0.051 rad on an idle machine,
+        # 0.032-0.058 rad with two busy loops per core; the core's starved-controller test reaches
+        # 0.163 rad (lockstep_controller_participant_test). With the touchdown: 0.07-0.20 rad.
         self.assertLess(tl, 0.2)
         self.assertLess(tl_all, 0.5)
         self.assertLess(drift, 1.5)
