@@ -68,7 +68,11 @@ export LSAN_OPTIONS="suppressions=$supp_dir/lsan.supp:print_suppressions=0"
 # exitcode=0: a TSan finding fails the run through its report file (counted below), not through
 # the exit status of a process a test checks: TSan sets it to 66 after any report, and
 # sim_participants, which asserts the simulator's exit status, then failed for the wrong reason.
-export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:exitcode=0:suppressions=$supp_dir/tsan.supp"
+# ignore_noninstrumented_modules=1: interceptors (free, delete, memcpy...) called from Debian's
+# uninstrumented libraries record no accesses. roscpp drops its references to messages, callbacks
+# and buffers in code TSan cannot see, so the free that follows looked like a race with every
+# earlier read of ours (state_source_nodelets: 41 reports without it, 2 with it).
+export TSAN_OPTIONS="log_path=$reports/tsan:log_exe_name=1:second_deadlock_stack=1:exitcode=0:ignore_noninstrumented_modules=1:suppressions=$supp_dir/tsan.supp"
 rc=0
 ctest_log=$ROS_HOME/ctest_output.log
 (cd "$build_dir" && ctest --output-on-failure "${ctest_args[@]+"${ctest_args[@]}"}") 2>&1 |
