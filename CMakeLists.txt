@@ -23,10 +23,11 @@ if(AERIAL_PHRI_SANITIZE STREQUAL "address")
 elseif(AERIAL_PHRI_SANITIZE STREQUAL "thread")
   set(AERIAL_PHRI_SANITIZE_FLAGS -fsanitize=thread)
   set(sanitize_opt -O1)
-  # Our libraries call boost's inline reference counting (sp_counted_base::release) out of line;
-  # without this the dynamic linker binds those calls to the uninstrumented copy the nodelet
-  # manager's executable exports, TSan no longer sees our decrements, and every message or callback
-  # freed on another thread is reported as a race (seen: 441 reports through that copy).
+  # Our libraries emit boost's inline reference counting (sp_counted_base::release) out of line;
+  # this binds their own calls to their own instrumented copy, not to the first copy the dynamic
+  # linker finds. It cannot change roscpp's calls, which Debian's nodelet manager executable
+  # would take to its uninstrumented copy: that is why the TSan build runs its own manager
+  # (cmake/sanitize_manager.cmake).
   add_link_options(-Wl,-Bsymbolic-functions)
 elseif(NOT AERIAL_PHRI_SANITIZE STREQUAL "")
   message(FATAL_ERROR "AERIAL_PHRI_SANITIZE must be empty, address or thread (got '${AERIAL_PHRI_SANITIZE}')")

@@ -178,9 +178,9 @@ class ControllerParticipant {
   double estimateMaxForce() const { return estimate_max_force_; }
   double estimateMaxTorque() const { return estimate_max_torque_; }
   /// Hover thrust learnt while armed (N, body z; the blind failsafe holds a fraction of it).
-  double hoverThrust() const { return trim_->thrust(); }
+  double hoverThrust() const { return trim_.thrust(); }
   /// Trim torque learnt while armed (N m, body; the blind failsafe holds it open loop).
-  const Eigen::Vector3d& trimTorque_B() const { return trim_->torque_B(); }
+  const Eigen::Vector3d& trimTorque_B() const { return trim_.torque_B(); }
   /// Body rate predicted at the blind failsafe's start (rad/s, body), the one it cancels.
   const Eigen::Vector3d& blindEntryRate_B() const { return blind_entry_rate_B_; }
 
@@ -243,8 +243,9 @@ class ControllerParticipant {
   double blind_thrust_ = 0.0;  // N, body z
   double blind_yaw_ = 0.0;
   // Hover thrust and trim torque learnt while armed: what the rotors produce in steady flight
-  // against everything the model misses.
-  std::unique_ptr<HoverTrim> trim_;
+  // against everything the model misses, over the last second (s: recent, and long against the
+  // control period).
+  HoverTrim trim_{1.0};
   // What the rotors hold since the last answer (the allocator's achieved torque, N m, body) and
   // the newest IMU body rate (rad/s, body): the blind failsafe's prediction of the entry rate.
   Eigen::Vector3d applied_torque_B_ = Eigen::Vector3d::Zero();

@@ -45,7 +45,6 @@ ControllerParticipant::ControllerParticipant(const VehicleParams& urdf_model, co
   model_ = scaledModel(urdf_model, settings_.model_mass_scale, settings_.model_inertia_scale);
   limits_.reset(new ReferenceLimits(settings_.limits));
   monitor_.reset(new LossOfControlMonitor(settings_.loss_of_control));
-  trim_.reset(new HoverTrim(1.0));  // s: recent, and long against the control period
   settings_.geofence.workspace_min_W = settings_.limits.workspace_min_W;  // the fence is the workspace + margin
   settings_.geofence.workspace_max_W = settings_.limits.workspace_max_W;
   geofence_.reset(new Geofence(settings_.geofence));
@@ -163,10 +162,10 @@ void ControllerParticipant::enterBlind(int64_t now) {
   // and the torque the rotors held since, J d(omega)/dt = tau_applied - tau_trim, and cancel it
   // over ~blind_rate_cancel_time before holding the trim alone.
   const double mg = model_.mass * kGravity;
-  const double hover = trim_->learnt() ? trim_->thrust() : mg;
+  const double hover = trim_.learnt() ? trim_.thrust() : mg;
   blind_thrust_ = settings_.blind_thrust_fraction * std::max(0.8 * mg, std::min(1.2 * mg, hover));
   blind_yaw_ = rollPitchYaw(odometry_state_.R_W_B)(2);
-  const Eigen::Vector3d trim = trim_->learnt() ? trim_->torque_B() : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d trim = trim_.learnt() ? trim_.torque_B() : Eigen::Vector3d::Zero();
   const bool imu_newer = have_imu_ && imu_stamp_ > odometry_stamp_;
   const int64_t rate_stamp = imu_newer ? imu_stamp_ : odometry_stamp_;
   const double horizon = std::max(0.0, sec(now - rate_stamp));
@@ -468,7 +467,7 @@ void ControllerParticipant::step(int64_t stamp, const ControlState& x) {
   const double dt = have_step_ ? std::max(0.0, sec(stamp - step_stamp_)) : 0.0;
   have_step_ = true;
   step_stamp_ = stamp;
-  trim_->update(dt);  // closes the interval the previous answer held
+  trim_.update(dt);  // closes the interval the previous answer held
   if (step_hook_) step_hook_(stamp);  // live changes at this period boundary
   if (mode_ == ControllerMode::kBlindFailsafe) {
     // Odometry is back after the blind failsafe: land from here.
@@ -520,7 +519,7 @@ void ControllerParticipant::step(int64_t stamp, const ControlState& x) {
   law_->setAllocationSaturated(saturated_);
   // Hover thrust and trim torque for the blind failsafe: learnt from steady armed flight only.
   applied_torque_B_ = allocator_->achievedWrench().tail<3>();
-  trim_->hold(law_->force_B().z(), applied_torque_B_, mode_ == ControllerMode::kArmed && !saturated_);
+  trim_.hold(law_->force_B().z(), applied_torque_B_, mode_ == ControllerMode::kArmed && !saturated_);
   last_safe_command_ = allocator_->omega();
   if (checkSafety(stamp, x, point, dt)) {  // crashed: rotors off from this very answer
     answer_.setZero();
