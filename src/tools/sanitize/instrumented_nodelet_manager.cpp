@@ -27,13 +27,13 @@
 
 namespace {
 
-// Taking their addresses makes the compiler emit these inline members out of line (weak), and
-// ENABLE_EXPORTS puts them in the dynamic symbol table, where roscpp's calls find them first.
+// Taking their addresses in a table the compiler must keep (`used`) makes it emit these inline
+// members out of line (weak), and ENABLE_EXPORTS puts them in the dynamic symbol table, where
+// roscpp's calls find them first.
 using Counted = boost::detail::sp_counted_base;
-void (Counted::*const kExportedRefcount[])() = {&Counted::add_ref_copy, &Counted::release,
-                                                 &Counted::weak_add_ref, &Counted::weak_release,
-                                                 &Counted::destroy};
-bool (Counted::*const kExportedLock)() = &Counted::add_ref_lock;
+[[gnu::used]] void (Counted::*const kExportedRefcount[])() = {
+    &Counted::add_ref_copy, &Counted::release, &Counted::weak_add_ref, &Counted::weak_release};
+[[gnu::used]] bool (Counted::*const kExportedLock)() = &Counted::add_ref_lock;
 
 }  // namespace
 
@@ -45,10 +45,6 @@ int main(int argc, char** argv) {
                  argc < 2 ? "" : argv[1]);
     return 2;
   }
-  // Keep the table alive against the optimiser without calling through it.
-  volatile const void* keep[] = {&kExportedRefcount, &kExportedLock};
-  (void)keep;
-
   ros::init(argc, argv, "manager");
   auto* loader = new nodelet::Loader();  // NOLINT: not deleted, see the file comment
   ros::spin();
