@@ -51,6 +51,15 @@ if(CATKIN_ENABLE_TESTING)
             --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-python_api.xml
             ${CMAKE_CURRENT_SOURCE_DIR}/test/python
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(python_api PROPERTIES TIMEOUT 600
+  # A hang guard in wall time. Instrumented code runs several times slower: scaled like the
+  # rostests' limits (scripts/test_sanitize.sh: 4 for address, 8 for thread). Under ASan the
+  # pytest run passed 86 % of its tests in the first 600 s.
+  set(python_api_timeout 600)
+  if(AERIAL_PHRI_SANITIZE STREQUAL "address")
+    set(python_api_timeout 2400)
+  elseif(AERIAL_PHRI_SANITIZE STREQUAL "thread")
+    set(python_api_timeout 4800)
+  endif()
+  set_tests_properties(python_api PROPERTIES TIMEOUT ${python_api_timeout}
     ENVIRONMENT "AERIAL_PHRI_BATCH_BIN=$<TARGET_FILE:aerial_phri_batch>;PYTHONDONTWRITEBYTECODE=1")
 endif()
