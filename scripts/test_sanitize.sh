@@ -36,8 +36,8 @@ realtime_flights='watchdog_blind|reference_killed_realtime'
 if [ "$mode" = address ] && [ ${#ctest_args[@]} -eq 0 ]; then ctest_args=(-E "$realtime_flights"); fi
 # ASan: python_api without test_sweep_dask.py. Its three Dask studies run 200 push trials each
 # (about 600 in all), and instrumented each trial took about 11 s: its single-process reference
-# alone reached 9 of its 20 ten-trial chunks in 17 min, so the file would run for over an hour. The same core
-# code runs under ASan in test_run_trials.py, test_sweep.py and the batch runner's tests.
+# alone reached 9 of its 20 ten-trial chunks in 17 min, so the file would run for over an hour.
+# The same core code runs under ASan in test_run_trials.py, test_sweep.py and the batch tests.
 if [ "$mode" = address ]; then
   export PYTEST_ADDOPTS="${PYTEST_ADDOPTS:+$PYTEST_ADDOPTS }--ignore=$PWD/test/python/test_sweep_dask.py"
 fi
