@@ -1,7 +1,8 @@
 // The nodelet manager of the ThreadSanitizer build (docs/testing.md): `nodelet manager` as
 // Debian's /usr/lib/nodelet/nodelet runs it (ros::init, a nodelet::Loader with its ROS services on
-// "~", spin), but compiled with -fsanitize=thread. The build's nodelet wrapper (lib/nodelet/nodelet)
-// runs it for the `manager` command only; `load`, `unload` and `standalone` stay Debian's.
+// "~", spin), but compiled with -fsanitize=thread. The build's nodelet wrapper
+// (lib/nodelet/nodelet) runs it for the `manager` command only; `load`, `unload` and `standalone`
+// stay Debian's.
 //
 // Why it exists: an executable's exported weak symbols come first in the dynamic linker's lookup.
 // Debian's manager exports its own copy of boost's inline reference counting
